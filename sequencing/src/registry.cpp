@@ -1,0 +1,95 @@
+// The one solver registry (paper Section 5's algorithms behind one interface).
+// Each solver declares its parameters once; that table drives `crp solvers`,
+// the parsing of `--solver name:k=v,...` and every range check.
+#include "solvers.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace crp {
+
+const std::vector<SolverInfo>& solver_registry() {
+  static const std::vector<SolverInfo> all = [] {
+    std::vector<SolverInfo> v;
+    v.push_back(dp_solver());
+    v.push_back(astar_solver());
+    v.push_back(greedy_solver());
+    v.push_back(lookahead_solver());
+    v.push_back(beam_solver());
+    v.push_back(mcts_solver());
+    return v;
+  }();
+  return all;
+}
+
+const SolverInfo* find_solver(std::string_view name) {
+  for (const auto& s : solver_registry())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+namespace {
+std::string known_solvers() {
+  std::string out;
+  for (const auto& s : solver_registry()) out += (out.empty() ? "" : ", ") + s.name;
+  return out;
+}
+std::string format_number(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+}  // namespace
+
+SolverChoice parse_solver_spec(std::string_view spec) {
+  auto colon = spec.find(':');
+  std::string name(spec.substr(0, colon));
+  SolverChoice choice;
+  choice.info = find_solver(name);
+  if (!choice.info) throw UsageError("unknown solver '" + name + "' (known: " + known_solvers() + ")");
+  for (const auto& p : choice.info->params) choice.params[p.name] = p.def;
+  if (colon == std::string_view::npos) return choice;
+  std::string_view rest = spec.substr(colon + 1);
+  while (!rest.empty()) {
+    auto comma = rest.find(',');
+    std::string_view kv = rest.substr(0, comma);
+    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    auto eq = kv.find('=');
+    if (eq == std::string_view::npos || eq == 0)
+      throw UsageError("solver parameter '" + std::string(kv) + "' is not of the form key=value");
+    std::string key(kv.substr(0, eq));
+    std::string val(kv.substr(eq + 1));
+    const ParamSpec* ps = nullptr;
+    for (const auto& p : choice.info->params)
+      if (p.name == key) ps = &p;
+    if (!ps) {
+      std::string keys;
+      for (const auto& p : choice.info->params) keys += (keys.empty() ? "" : ", ") + p.name;
+      throw UsageError("solver '" + name + "' has no parameter '" + key + "'" +
+                       (keys.empty() ? std::string(" (it takes none)") : " (parameters: " + keys + ")"));
+    }
+    char* end = nullptr;
+    double x = std::strtod(val.c_str(), &end);
+    if (val.empty() || end != val.c_str() + val.size() || !std::isfinite(x))
+      throw UsageError("parameter " + name + ":" + key + " must be a number, got '" + val + "'");
+    if (ps->integer && x != std::floor(x))
+      throw UsageError("parameter " + name + ":" + key + " must be an integer, got '" + val + "'");
+    if (x < ps->lo || x > ps->hi)
+      throw UsageError("parameter " + name + ":" + key + "=" + val + " is out of range [" +
+                       format_number(ps->lo) + ", " + format_number(ps->hi) + "]");
+    choice.params[key] = x;
+  }
+  return choice;
+}
+
+Result solve(const Problem& p, const SolverChoice& choice, const RunOptions& opt) {
+  if (!choice.info) throw UsageError("no solver chosen");
+  auto t0 = std::chrono::steady_clock::now();
+  Result r = choice.info->run(p, choice.params, opt);
+  r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace crp

@@ -1,0 +1,14 @@
+// Internal: the factory of every registered solver (paper Section 5). The
+// registry (registry.cpp) calls these in a fixed order; each solver file
+// declares its parameters once, in the ParamSpec table it returns.
+#pragma once
+#include <crp/sequencing.hpp>
+
+namespace crp {
+SolverInfo dp_solver();         // dp.cpp        exact, Eq. (1)/(2)
+SolverInfo astar_solver();      // astar.cpp     exact, best-first
+SolverInfo greedy_solver();     // greedy.cpp    Section 5.2
+SolverInfo lookahead_solver();  // lookahead.cpp Section 5.2, multi-step
+SolverInfo beam_solver();       // beam.cpp
+SolverInfo mcts_solver();       // mcts.cpp      Section 5.2, MCTS
+}  // namespace crp

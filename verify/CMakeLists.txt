@@ -1,0 +1,26 @@
+# verify/: checking code that shares nothing with what it checks.
+#  crp_check  - replay of crp-plan files (depends on nlohmann-json only)
+#  crp_sat    - CryptoMiniSat ground truth (depends on CryptoMiniSat only)
+#  crp_verify - `crp verify reduction`: cross-validates reduction + exact
+#               solvers against CryptoMiniSat and the replay checker.
+set(V ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(crp_check STATIC ${V}/src/check.cpp)
+target_include_directories(crp_check PUBLIC ${V}/include)
+target_link_libraries(crp_check PUBLIC crp_common PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(crp_sat STATIC ${V}/src/sat.cpp)
+target_include_directories(crp_sat PUBLIC ${V}/include)
+target_include_directories(crp_sat PRIVATE ${CRYPTOMINISAT5_INCLUDE_DIRS})
+target_link_libraries(crp_sat PUBLIC crp_common PRIVATE ${CRYPTOMINISAT5_LIBRARIES})
+
+file(GLOB CRP_VERIFY_SOURCES CONFIGURE_DEPENDS ${V}/src/verify_*.cpp)
+if(CRP_VERIFY_SOURCES)
+  add_library(crp_verify STATIC ${CRP_VERIFY_SOURCES})
+else()
+  add_library(crp_verify INTERFACE)
+endif()
+if(CRP_VERIFY_SOURCES)
+  target_include_directories(crp_verify PUBLIC ${V}/include)
+  target_link_libraries(crp_verify PUBLIC crp_common PRIVATE crp_reduction crp_sequencing crp_mpsat
+    crp_sat crp_check nlohmann_json::nlohmann_json)
+endif()
