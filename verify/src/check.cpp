@@ -1,0 +1,388 @@
+// The independent plan checker behind `crp check` (shared spec
+// crp-abstract.md, "The problem"; paper Section 2, Eq. (2)'s step cost
+// travel*(e, a) + c). It replays a crp-plan against a crp-abstract instance
+// from the file semantics alone: its own JSON reading (nlohmann directly),
+// its own validation, its own shortest-path closure of exit_travel and its own
+// feasibility fixpoint. It deliberately shares no code with crp_sequencing, so
+// a bug in the solvers or their reader cannot hide itself here.
+//
+// Outcomes (docs/formats.md#checker): unreadable or malformed input ->
+// readable=false (exit 3); a well-formed plan whose claims do not hold ->
+// valid=false (exit 1); otherwise valid=true with the replayed cost.
+#include <crp/check.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace crp::check {
+namespace {
+
+using nlohmann::json;
+
+// Thrown for malformed input (-> readable=false) and for a failed claim
+// (-> valid=false). Local to this file on purpose: nothing shared.
+struct Malformed {
+  std::string why;
+};
+struct Invalid {
+  std::string why;
+};
+
+std::string fmt_num(double x) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+// Costs agree when |a - b| <= 1e-9 * max(|a|, |b|) + 1e-9.
+bool close(double a, double b) {
+  return std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b)) + 1e-9;
+}
+
+std::string idx(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i) + "]"; }
+
+// ------------------------------------------------------------ instance ---
+
+struct COption {
+  int enter = 0, leave = 0;
+  double cost = 0.0;
+  std::vector<int> req;
+};
+struct CInstance {
+  std::string name;
+  std::vector<std::string> exits;
+  std::map<std::string, int> exit_of;
+  int start = 0;
+  std::vector<std::vector<double>> travel;  // closed under shortest paths
+  std::vector<std::string> objects;
+  std::map<std::string, int> object_of;
+  std::vector<std::vector<COption>> options;
+};
+
+[[noreturn]] void bad_instance(const std::string& path, const std::string& why) {
+  throw Malformed{"instance: " + (path.empty() ? std::string("(document)") : path) + ": " + why};
+}
+
+const json& need(const json& o, const std::string& path, const char* key) {
+  auto it = o.find(key);
+  if (it == o.end()) bad_instance(path, std::string("missing required field '") + key + "'");
+  return *it;
+}
+
+std::string nonempty_string(const json& v, const std::string& path) {
+  if (!v.is_string()) bad_instance(path, std::string("expected a non-empty string, got ") + v.type_name());
+  std::string s = v.get<std::string>();
+  if (s.empty()) bad_instance(path, "expected a non-empty string, got \"\"");
+  return s;
+}
+
+double cost_value(const json& v, const std::string& path) {
+  if (!v.is_number()) bad_instance(path, std::string("expected a number, got ") + v.type_name());
+  double x = v.get<double>();
+  if (!std::isfinite(x) || x < 0) bad_instance(path, "expected a finite number >= 0, got " + v.dump());
+  return x;
+}
+
+CInstance read_instance_doc(const json& d) {
+  if (!d.is_object()) bad_instance("", std::string("expected a JSON object, got ") + d.type_name());
+  const json& f = need(d, "", "format");
+  if (f != json("crp-abstract")) bad_instance("format", "expected \"crp-abstract\", got " + f.dump());
+  const json& v = need(d, "", "version");
+  if (!v.is_number_integer() || v.get<long long>() != 1)
+    bad_instance("version", "expected 1, got " + v.dump());
+  CInstance ci;
+  if (auto it = d.find("name"); it != d.end() && !it->is_null()) {
+    if (!it->is_string()) bad_instance("name", std::string("expected a string, got ") + it->type_name());
+    ci.name = it->get<std::string>();
+  }
+  const json& ex = need(d, "", "exits");
+  if (!ex.is_array() || ex.empty()) bad_instance("exits", "expected a non-empty array of exit names");
+  for (std::size_t i = 0; i < ex.size(); ++i) {
+    std::string nm = nonempty_string(ex[i], idx("exits", i));
+    if (!ci.exit_of.emplace(nm, static_cast<int>(i)).second)
+      bad_instance(idx("exits", i), "duplicate exit name '" + nm + "'");
+    ci.exits.push_back(nm);
+  }
+  const std::size_t ne = ci.exits.size();
+  auto exit_ref = [&](const json& x, const std::string& path) {
+    std::string nm = nonempty_string(x, path);
+    auto it = ci.exit_of.find(nm);
+    if (it == ci.exit_of.end()) bad_instance(path, "unknown exit '" + nm + "'");
+    return it->second;
+  };
+  ci.start = exit_ref(need(d, "", "start"), "start");
+
+  ci.travel.assign(ne, std::vector<double>(ne, 0.0));
+  if (auto it = d.find("exit_travel"); it != d.end()) {
+    const json& m = *it;
+    if (!m.is_array() || m.size() != ne)
+      bad_instance("exit_travel", "expected a " + std::to_string(ne) + "x" + std::to_string(ne) + " matrix");
+    for (std::size_t i = 0; i < ne; ++i) {
+      if (!m[i].is_array() || m[i].size() != ne)
+        bad_instance(idx("exit_travel", i), "expected a row of " + std::to_string(ne) + " numbers");
+      for (std::size_t j = 0; j < ne; ++j) {
+        double x = cost_value(m[i][j], idx(idx("exit_travel", i), j));
+        if (i == j && x != 0.0) bad_instance(idx(idx("exit_travel", i), j), "diagonal entry must be 0");
+        ci.travel[i][j] = x;
+      }
+    }
+  } else if (ne > 1) {
+    bad_instance("exit_travel", "missing (required with more than one exit)");
+  }
+  // Own shortest-path closure (Floyd-Warshall).
+  for (std::size_t k = 0; k < ne; ++k)
+    for (std::size_t i = 0; i < ne; ++i)
+      for (std::size_t j = 0; j < ne; ++j)
+        ci.travel[i][j] = std::min(ci.travel[i][j], ci.travel[i][k] + ci.travel[k][j]);
+
+  const json& objs = need(d, "", "objects");
+  if (!objs.is_array()) bad_instance("objects", "expected an array");
+  for (std::size_t k = 0; k < objs.size(); ++k) {
+    std::string p = idx("objects", k);
+    if (!objs[k].is_object()) bad_instance(p, "expected a JSON object");
+    std::string nm = nonempty_string(need(objs[k], p, "name"), p + ".name");
+    if (!ci.object_of.emplace(nm, static_cast<int>(k)).second)
+      bad_instance(p + ".name", "duplicate object name '" + nm + "'");
+    ci.objects.push_back(nm);
+  }
+  ci.options.resize(objs.size());
+  for (std::size_t k = 0; k < objs.size(); ++k) {
+    std::string p = idx("objects", k) + ".options";
+    const json& opts = need(objs[k], idx("objects", k), "options");
+    if (!opts.is_array() || opts.empty()) bad_instance(p, "expected a non-empty array of options");
+    for (std::size_t i = 0; i < opts.size(); ++i) {
+      std::string q = idx(p, i);
+      const json& o = opts[i];
+      if (!o.is_object()) bad_instance(q, "expected a JSON object");
+      COption co;
+      co.enter = exit_ref(need(o, q, "enter"), q + ".enter");
+      co.leave = exit_ref(need(o, q, "leave"), q + ".leave");
+      co.cost = cost_value(need(o, q, "cost"), q + ".cost");
+      if (auto r = o.find("requires"); r != o.end()) {
+        if (!r->is_array()) bad_instance(q + ".requires", "expected an array of object names");
+        for (std::size_t j = 0; j < r->size(); ++j) {
+          std::string rp = idx(q + ".requires", j);
+          std::string rn = nonempty_string((*r)[j], rp);
+          auto f = ci.object_of.find(rn);
+          if (f == ci.object_of.end()) bad_instance(rp, "unknown object '" + rn + "'");
+          if (f->second == static_cast<int>(k)) bad_instance(rp, "an object cannot require itself");
+          co.req.push_back(f->second);
+        }
+      }
+      ci.options[k].push_back(std::move(co));
+    }
+  }
+  return ci;
+}
+
+// Availability only grows as objects go, so a plan exists iff repeatedly
+// removing any removable object eventually removes them all.
+bool feasible(const CInstance& ci) {
+  const std::size_t n = ci.objects.size();
+  std::vector<char> gone(n, 0);
+  std::size_t count = 0;
+  for (bool progress = true; progress && count < n;) {
+    progress = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (gone[k]) continue;
+      for (const auto& o : ci.options[k]) {
+        bool ok = std::all_of(o.req.begin(), o.req.end(), [&](int r) { return gone[r] != 0; });
+        if (ok) {
+          gone[k] = 1;
+          ++count;
+          progress = true;
+          break;
+        }
+      }
+    }
+  }
+  return count == n;
+}
+
+// ---------------------------------------------------------------- plan ---
+
+[[noreturn]] void bad_plan(const std::string& path, const std::string& why) {
+  throw Malformed{"plan: " + (path.empty() ? std::string("(document)") : path) + ": " + why};
+}
+
+const json* optional_number(const json& p, const char* key) {
+  auto it = p.find(key);
+  if (it == p.end() || it->is_null()) return nullptr;
+  if (!it->is_number()) bad_plan(key, std::string("expected a number, got ") + it->type_name());
+  return &*it;
+}
+
+double replay(const CInstance& ci, const json& p) {
+  if (!p.is_object()) bad_plan("", std::string("expected a JSON object, got ") + p.type_name());
+  auto f = p.find("format");
+  if (f == p.end()) bad_plan("", "missing required field 'format'");
+  if (*f != json("crp-plan")) bad_plan("format", "expected \"crp-plan\", got " + f->dump());
+  auto v = p.find("version");
+  if (v == p.end()) bad_plan("", "missing required field 'version'");
+  if (!v->is_number_integer() || v->get<long long>() != 1) bad_plan("version", "expected 1, got " + v->dump());
+  auto st = p.find("status");
+  if (st == p.end()) bad_plan("", "missing required field 'status'");
+  if (!st->is_string()) bad_plan("status", std::string("expected a string, got ") + st->type_name());
+  const std::string status = st->get<std::string>();
+  if (status != "optimal" && status != "feasible" && status != "infeasible" && status != "unknown")
+    bad_plan("status", "expected optimal, feasible, infeasible or unknown, got \"" + status + "\"");
+
+  if (auto in = p.find("instance"); in != p.end() && !in->is_null()) {
+    if (!in->is_string()) bad_plan("instance", std::string("expected a string, got ") + in->type_name());
+    std::string nm = in->get<std::string>();
+    if (!nm.empty() && !ci.name.empty() && nm != ci.name)
+      throw Invalid{"the plan is for instance '" + nm + "' but the instance file is named '" + ci.name + "'"};
+  }
+  const json* cost = optional_number(p, "cost");
+  const json* lb = optional_number(p, "lower_bound");
+  if (cost && !std::isfinite(cost->get<double>())) bad_plan("cost", "expected a finite number");
+  if (lb && !std::isfinite(lb->get<double>())) bad_plan("lower_bound", "expected a finite number");
+
+  auto sp = p.find("steps");
+  const bool has_steps = sp != p.end() && !sp->is_null();
+  const bool wants_steps = status == "optimal" || status == "feasible";
+  if (has_steps && !sp->is_array()) bad_plan("steps", std::string("expected an array, got ") + sp->type_name());
+  if (wants_steps && !has_steps) throw Invalid{"status '" + status + "' but the plan has no 'steps'"};
+  if (!wants_steps && has_steps) throw Invalid{"status '" + status + "' but the plan has 'steps'"};
+  if (!wants_steps) {
+    if (cost) throw Invalid{"status '" + status + "' but the plan claims a cost"};
+    if (status == "infeasible" && feasible(ci))
+      throw Invalid{"status 'infeasible' but the instance has a plan (every object can be removed in turn)"};
+    return 0.0;
+  }
+  if (!cost) throw Invalid{"the plan has steps but no 'cost'"};
+
+  const json& steps = *sp;
+  std::vector<int> removed_at(ci.objects.size(), -1);
+  int exit = ci.start;
+  double total = 0.0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const std::string sp_i = idx("steps", i);
+    const json& s = steps[i];
+    if (!s.is_object()) bad_plan(sp_i, std::string("expected a JSON object, got ") + s.type_name());
+    auto get = [&](const char* key) -> const json& {
+      auto it = s.find(key);
+      if (it == s.end()) bad_plan(sp_i, std::string("missing required field '") + key + "'");
+      return *it;
+    };
+    const json& jo = get("object");
+    const json& jopt = get("option");
+    const json& jen = get("enter");
+    const json& jle = get("leave");
+    const json& jc = get("cost");
+    if (!jo.is_string()) bad_plan(sp_i + ".object", "expected a string");
+    if (!jopt.is_number_integer()) bad_plan(sp_i + ".option", "expected an integer option index");
+    if (!jen.is_string()) bad_plan(sp_i + ".enter", "expected a string");
+    if (!jle.is_string()) bad_plan(sp_i + ".leave", "expected a string");
+    if (!jc.is_number() || !std::isfinite(jc.get<double>())) bad_plan(sp_i + ".cost", "expected a finite number");
+
+    const std::string on = jo.get<std::string>();
+    auto ok = ci.object_of.find(on);
+    if (ok == ci.object_of.end()) throw Invalid{sp_i + ": unknown object '" + on + "'"};
+    const int k = ok->second;
+    if (removed_at[k] >= 0)
+      throw Invalid{sp_i + ": object '" + on + "' was already removed at steps[" + std::to_string(removed_at[k]) + "]"};
+    const long long oi = jopt.get<long long>();
+    const auto& opts = ci.options[k];
+    if (oi < 0 || oi >= static_cast<long long>(opts.size()))
+      throw Invalid{sp_i + ": option " + std::to_string(oi) + " out of range (object '" + on + "' has " +
+                    std::to_string(opts.size()) + " options)"};
+    const COption& o = opts[oi];
+    if (jen.get<std::string>() != ci.exits[o.enter])
+      throw Invalid{sp_i + ": enter '" + jen.get<std::string>() + "' but option " + std::to_string(oi) +
+                    " of '" + on + "' enters at '" + ci.exits[o.enter] + "'"};
+    if (jle.get<std::string>() != ci.exits[o.leave])
+      throw Invalid{sp_i + ": leave '" + jle.get<std::string>() + "' but option " + std::to_string(oi) +
+                    " of '" + on + "' leaves at '" + ci.exits[o.leave] + "'"};
+    for (int r : o.req)
+      if (removed_at[r] < 0)
+        throw Invalid{sp_i + ": option " + std::to_string(oi) + " of '" + on + "' requires '" + ci.objects[r] +
+                      "', which is not yet removed"};
+    const double c = ci.travel[exit][o.enter] + o.cost;
+    const double claimed = jc.get<double>();
+    if (!close(c, claimed))
+      throw Invalid{sp_i + ": cost " + fmt_num(claimed) + " but travel " + fmt_num(ci.travel[exit][o.enter]) +
+                    " + option cost " + fmt_num(o.cost) + " = " + fmt_num(c)};
+    total += c;
+    removed_at[k] = static_cast<int>(i);
+    exit = o.leave;
+  }
+  for (std::size_t k = 0; k < ci.objects.size(); ++k)
+    if (removed_at[k] < 0) throw Invalid{"object '" + ci.objects[k] + "' is never removed"};
+  const double claimed_total = cost->get<double>();
+  if (!close(total, claimed_total))
+    throw Invalid{"total cost " + fmt_num(claimed_total) + " but the steps sum to " + fmt_num(total)};
+  if (lb && lb->get<double>() > total && !close(lb->get<double>(), total))
+    throw Invalid{"lower_bound " + fmt_num(lb->get<double>()) + " exceeds the plan's cost " + fmt_num(total)};
+  return total;
+}
+
+json parse_json(const std::string& text, const char* which) {
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {  // parse errors and number overflow (e.g. 1e999)
+    throw Malformed{std::string(which) + ": not valid JSON: " + e.what()};
+  }
+}
+
+bool read_file(const std::string& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return false;
+  out = ss.str();
+  return true;
+}
+
+}  // namespace
+
+Verdict check_plan_text(const std::string& instance_json, const std::string& plan_json) {
+  Verdict v;
+  try {
+    CInstance ci = read_instance_doc(parse_json(instance_json, "instance"));
+    json plan = parse_json(plan_json, "plan");
+    v.cost = replay(ci, plan);
+    v.valid = true;
+  } catch (const Malformed& m) {
+    v.readable = false;
+    v.message = m.why;
+  } catch (const Invalid& e) {
+    v.message = e.why;
+  } catch (const json::exception& e) {  // defensive: a JSON access we did not foresee
+    v.readable = false;
+    v.message = std::string("malformed input: ") + e.what();
+  }
+  return v;
+}
+
+Verdict check_plan_files(const std::string& instance_path, const std::string& plan_path) {
+  std::string a, b;
+  Verdict v;
+  v.readable = false;
+  if (!read_file(instance_path, a)) {
+    v.message = instance_path + ": cannot read file";
+    return v;
+  }
+  if (!read_file(plan_path, b)) {
+    v.message = plan_path + ": cannot read file";
+    return v;
+  }
+  v = check_plan_text(a, b);
+  if (!v.readable) {
+    // Name the file whose content is malformed.
+    if (v.message.rfind("instance: ", 0) == 0) v.message = instance_path + ": " + v.message.substr(10);
+    else if (v.message.rfind("plan: ", 0) == 0) v.message = plan_path + ": " + v.message.substr(6);
+  }
+  return v;
+}
+
+}  // namespace crp::check
