@@ -1,0 +1,203 @@
+// The shared spec's command-line contract for abstract instances
+// (crp-abstract.md, "Command-line contract"): `crp solve`, `crp check`,
+// `crp solvers`, plus `crp export pddl`. Thin glue only: reading and solving
+// live in crp_sequencing, replay checking in crp_check (verify/), and every
+// error is an InputError (exit 3) or UsageError (exit 2) mapped by main.cpp.
+// Outputs are written atomically (temp file + rename): a failure leaves none.
+#include "command.hpp"
+
+#include <crp/check.hpp>
+#include <crp/error.hpp>
+#include <crp/sequencing.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <unistd.h>
+
+namespace crp::cli {
+namespace {
+
+std::string shortest(double x) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+// Writes `path` and renames it into place; on any failure removes the
+// temporary file and throws InputError naming the path.
+struct PendingFile {
+  std::string path, tmp;
+};
+
+PendingFile stage(const std::string& path, const std::string& content) {
+  PendingFile f{path, path + ".tmp-crp-" + std::to_string(::getpid())};
+  {
+    std::ofstream out(f.tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot write output file");
+    out << content;
+    out.flush();
+    if (!out) {
+      out.close();
+      std::remove(f.tmp.c_str());
+      throw InputError(path + ": cannot write output file");
+    }
+  }
+  return f;
+}
+
+void commit(std::vector<PendingFile>& files) {
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (std::rename(files[i].tmp.c_str(), files[i].path.c_str()) != 0) {
+      for (std::size_t j = i; j < files.size(); ++j) std::remove(files[j].tmp.c_str());
+      throw InputError(files[i].path + ": cannot write output file (rename failed)");
+    }
+  }
+}
+
+void write_atomically(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  std::vector<PendingFile> staged;
+  try {
+    for (const auto& [path, content] : outputs) staged.push_back(stage(path, content));
+  } catch (...) {
+    for (auto& f : staged) std::remove(f.tmp.c_str());
+    throw;
+  }
+  commit(staged);
+}
+
+// ---------------------------------------------------------------- solve ---
+
+struct SolveArgs {
+  std::string file;
+  std::string solver = "astar";
+  double time_limit = 0.0;  // 0: none
+  std::uint64_t seed = 1;
+  std::uint64_t max_states = 0;  // 0: the solver default
+  std::string out;
+};
+
+int run_solve(const SolveArgs& a, CLI::App* sub) {
+  SolverChoice choice = parse_solver_spec(a.solver);  // UsageError first: nothing read yet
+  RunOptions opt;
+  opt.seed = a.seed;
+  if (sub->count("--time-limit")) {
+    if (!std::isfinite(a.time_limit) || a.time_limit <= 0)
+      throw UsageError("--time-limit must be a finite number of seconds > 0, got " + shortest(a.time_limit));
+    opt.limits.time_limit_s = a.time_limit;
+  }
+  if (sub->count("--max-states")) {
+    if (a.max_states == 0) throw UsageError("--max-states must be at least 1");
+    opt.limits.max_states = a.max_states;
+  }
+  Instance inst = read_instance(a.file);
+  AbstractProblem problem(inst);
+  Result r = solve(problem, choice, opt);
+  nlohmann::json plan = plan_to_json(problem, inst.name, choice, opt, r);
+  const std::string text = plan.dump(2) + "\n";
+  if (a.out.empty() || a.out == "-") std::cout << text << std::flush;
+  else write_atomically({{a.out, text}});
+  std::cerr << "crp solve: solver=" << choice.info->name << " seed=" << plan.value("seed", a.seed)
+            << " status=" << status_name(r.status);
+  if (plan.contains("cost")) std::cerr << " cost=" << shortest(r.cost);
+  std::cerr << " expanded=" << r.expanded << " time_s=" << r.time_s;
+  if (!r.stop_reason.empty()) std::cerr << " stop=" << r.stop_reason;
+  std::cerr << "\n";
+  return kExitOk;
+}
+
+// ---------------------------------------------------------------- check ---
+
+int run_check(const std::string& instance, const std::string& plan) {
+  check::Verdict v = check::check_plan_files(instance, plan);
+  if (!v.readable) throw InputError(v.message);
+  if (!v.valid) {
+    std::cout << "invalid: " << v.message << "\n";
+    return kExitInvalid;
+  }
+  std::cout << "valid cost=" << shortest(v.cost) << "\n";
+  return kExitOk;
+}
+
+// -------------------------------------------------------------- solvers ---
+
+int run_solvers() {
+  for (const auto& s : solver_registry()) {
+    std::cout << s.name << "  (" << (s.exact ? "exact" : "heuristic, not exact") << ")  " << s.summary << "\n";
+    if (s.params.empty()) std::cout << "    no parameters\n";
+    for (const auto& p : s.params)
+      std::cout << "    " << p.name << "  " << (p.integer ? "integer" : "real") << "  default " << shortest(p.def)
+                << "  range [" << shortest(p.lo) << ", " << shortest(p.hi) << "]  " << p.help << "\n";
+  }
+  std::cout << "usage: crp solve FILE --solver NAME[:key=value,...]\n";
+  return kExitOk;
+}
+
+// --------------------------------------------------------- export pddl ---
+
+int run_export_pddl(const std::string& instance, const std::string& domain, const std::string& problem,
+                    double scale, bool scale_given) {
+  if (scale_given && (!std::isfinite(scale) || scale <= 0))
+    throw UsageError("--scale must be a finite number > 0, got " + shortest(scale));
+  Instance inst = read_instance(instance);
+  PddlText t = to_pddl(inst, scale_given ? scale : 0.0);
+  write_atomically({{domain, t.domain}, {problem, t.problem}});
+  std::cout << "scale=" << shortest(t.scale) << "\n";
+  return kExitOk;
+}
+
+CLI::App* find_or_add(CLI::App& root, const std::string& name, const std::string& help) {
+  for (CLI::App* s : root.get_subcommands([](CLI::App*) { return true; }))
+    if (s->get_name() == name) return s;
+  return root.add_subcommand(name, help);
+}
+
+Registrar reg([](CLI::App& root, int* exit_code) {
+  {
+    auto a = std::make_shared<SolveArgs>();
+    CLI::App* sub = root.add_subcommand("solve", "solve a crp-abstract instance and write a crp-plan");
+    sub->add_option("FILE", a->file, "crp-abstract instance (JSON)")->required();
+    sub->add_option("--solver", a->solver, "NAME[:key=value,...] (see `crp solvers`)")->capture_default_str();
+    sub->add_option("--time-limit", a->time_limit, "wall-clock limit in seconds");
+    sub->add_option("--seed", a->seed, "random seed (stored in the plan)")->capture_default_str();
+    sub->add_option("--max-states", a->max_states, "cap on stored search states");
+    sub->add_option("-o,--output", a->out, "write the plan here (default: stdout)");
+    sub->callback([a, sub, exit_code] { *exit_code = run_solve(*a, sub); });
+  }
+  {
+    auto files = std::make_shared<std::pair<std::string, std::string>>();
+    CLI::App* sub = root.add_subcommand("check", "replay a crp-plan against its instance (independent checker)");
+    sub->add_option("INSTANCE", files->first, "crp-abstract instance (JSON)")->required();
+    sub->add_option("PLAN", files->second, "crp-plan (JSON)")->required();
+    sub->callback([files, exit_code] { *exit_code = run_check(files->first, files->second); });
+  }
+  {
+    CLI::App* sub = root.add_subcommand("solvers", "list every solver with its parameters");
+    sub->callback([exit_code] { *exit_code = run_solvers(); });
+  }
+  {
+    CLI::App* ex = find_or_add(root, "export", "export an instance to another format");
+    ex->require_subcommand(1);
+    struct Args {
+      std::string instance, domain, problem;
+      double scale = 0.0;
+    };
+    auto a = std::make_shared<Args>();
+    CLI::App* sub = ex->add_subcommand("pddl", "write a classical planning task with action costs");
+    sub->add_option("INSTANCE", a->instance, "crp-abstract instance (JSON)")->required();
+    sub->add_option("DOMAIN", a->domain, "output PDDL domain file")->required();
+    sub->add_option("PROBLEM", a->problem, "output PDDL problem file")->required();
+    CLI::Option* sc = sub->add_option("--scale", a->scale, "cost multiplier before rounding (default: automatic)");
+    sub->callback([a, sc, exit_code] {
+      *exit_code = run_export_pddl(a->instance, a->domain, a->problem, a->scale, sc->count() > 0);
+    });
+  }
+});
+
+}  // namespace
+}  // namespace crp::cli
