@@ -1,0 +1,157 @@
+// `lookahead`: the multi-step best-first search of paper Section 5.2. From the
+// current state it searches every removal sequence of depth k (fewer when
+// fewer objects remain), ranks each by its cost (plus, with estimate=1, the
+// admissible remaining bound at its end), commits only the first move of the
+// best one and searches again (a receding horizon). The search is depth-first
+// with branch and bound, so it returns exactly the best depth-k sequence
+// while skipping sequences that cannot beat it. With k >= n it is exact
+// (docs/heuristics.md), but it never claims `optimal`.
+#include "heuristic_common.hpp"
+#include "solvers.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace crp {
+namespace {
+
+struct Horizon {
+  const Problem& p;
+  const heur::ObjectBounds& b;
+  heur::Budget& budget;
+  bool use_estimate = false;
+  int depth = 1;
+  std::vector<int> by_cost;  // objects by increasing cheapest bound
+  ObjectSet set;             // removed set at the current node
+  std::vector<std::vector<heur::Candidate>> level;
+  std::vector<Move> scratch;
+  double h_now = 0.0;        // remaining bound at the current node
+  double best = kInf;
+  int best_first = -1;
+  int first = -1;
+  std::size_t peak_candidates = 0;
+  enum class Out { ok, stopped, dead_end } out = Out::ok;
+
+  Horizon(const Problem& p_, const heur::ObjectBounds& b_, heur::Budget& bud)
+      : p(p_), b(b_), budget(bud), set(p_.num_objects()) {
+    by_cost.resize(p.num_objects());
+    std::iota(by_cost.begin(), by_cost.end(), 0);
+    std::stable_sort(by_cost.begin(), by_cost.end(),
+                     [&](int x, int y) { return b.min_cost[x] < b.min_cost[y]; });
+  }
+
+  // Lower bound on the cost of `steps` more removals from `set`: they remove
+  // distinct objects, each costing at least its cheapest bound.
+  double cheapest_rest(int steps) const {
+    double s = 0.0;
+    for (int k : by_cost) {
+      if (steps == 0) break;
+      if (set.has(k)) continue;
+      s += b.min_cost[k];
+      --steps;
+    }
+    return s;
+  }
+
+  void dfs(int d, int exit, double g) {
+    if (!budget.spend()) {
+      out = Out::stopped;
+      return;
+    }
+    auto& cand = level[d];
+    heur::candidates(p, set, exit, scratch, cand);
+    std::size_t held = 0;
+    for (int i = 0; i <= d; ++i) held += level[i].size();
+    peak_candidates = std::max(peak_candidates, held);
+    if (cand.empty()) {  // objects remain (d < depth) and nothing is available
+      out = Out::dead_end;
+      return;
+    }
+    for (std::size_t i = 0; i < cand.size(); ++i) {
+      const heur::Candidate c = cand[i];
+      if (d == 0) first = static_cast<int>(i);
+      const double g2 = g + c.step;
+      const double h2 = h_now - b.min_cost[c.move.object];
+      set.add(c.move.object);
+      const bool leaf = d + 1 == depth;
+      // Every completion of this prefix is worth at least `lb`; at a leaf, lb
+      // is the sequence's value.
+      const double lb = use_estimate ? g2 + h2 : g2 + (leaf ? 0.0 : cheapest_rest(depth - d - 1));
+      if (lb < best) {
+        if (leaf) {
+          best = lb;
+          best_first = first;
+        } else {
+          const double saved = h_now;
+          h_now = h2;
+          dfs(d + 1, c.move.leave, g2);
+          h_now = saved;
+        }
+      }
+      set.remove(c.move.object);
+      if (out != Out::ok) return;
+    }
+  }
+};
+
+Result run_lookahead(const Problem& p, const ParamValues& pv, const RunOptions& opt) {
+  Result r;
+  const auto bounds = heur::object_bounds(p);
+  r.lower_bound = bounds.total;
+  if (!bounds.all_removable) {
+    heur::set_infeasible(r);
+    return r;
+  }
+  const int n = p.num_objects();
+  const int k = static_cast<int>(heur::param(pv, "k", 3));
+  heur::Budget budget(opt.limits);
+  Horizon hz(p, bounds, budget);
+  hz.use_estimate = heur::param(pv, "estimate", 1) != 0;
+  hz.level.resize(std::max(1, k));
+  hz.h_now = bounds.total;
+  int exit = p.start();
+  std::vector<Step> steps;
+  steps.reserve(n);
+  for (int done = 0; done < n; ++done) {
+    hz.depth = std::min(k, n - done);
+    hz.best = kInf;
+    hz.best_first = -1;
+    hz.dfs(0, exit, 0.0);
+    if (hz.out != Horizon::Out::ok) {
+      r.expanded = budget.expanded();
+      if (hz.out == Horizon::Out::dead_end) heur::set_infeasible(r);
+      else heur::set_unknown(r, budget.reason());
+      return r;
+    }
+    const heur::Candidate c = hz.level[0][hz.best_first];
+    steps.push_back(heur::to_step(c));
+    hz.set.add(c.move.object);
+    hz.h_now -= bounds.min_cost[c.move.object];
+    exit = c.move.leave;
+  }
+  r.expanded = budget.expanded();
+  r.stored = hz.peak_candidates;
+  r.peak_bytes = hz.peak_candidates * sizeof(heur::Candidate) + n * sizeof(Step);
+  heur::set_plan(r, std::move(steps));
+  return r;
+}
+
+}  // namespace
+
+SolverInfo lookahead_solver() {
+  SolverInfo s;
+  s.name = "lookahead";
+  s.exact = false;
+  s.summary =
+      "multi-step best-first (paper Sec. 5.2): search all k-step sequences, commit the first "
+      "move of the best, repeat";
+  s.params = {
+      {"k", true, 3, 1, 6, "search depth (horizon) in removals"},
+      {"estimate", true, 1, 0, 1,
+       "cost-to-go added at the horizon: 0 none (paper), 1 admissible remaining bound"},
+  };
+  s.run = run_lookahead;
+  return s;
+}
+
+}  // namespace crp
