@@ -1,0 +1,266 @@
+// Shared machinery of the exact solvers dp and astar (paper Sections 5.1 and
+// 5.3): the flat-arena set table, the admissible bounds and free-removal
+// thresholds derived in docs/solvers.md, the greedy rollout that proves
+// infeasibility by monotonicity (paper Prop. 1), and limit bookkeeping.
+#include "exact_common.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
+namespace crp::exact {
+
+// ============================================================ SetTable ===
+
+namespace {
+constexpr std::uint64_t kFirstBlock = 64;
+constexpr int kDoublings = 10;                                            // 64 .. 65536
+constexpr std::uint64_t kBigBlock = kFirstBlock << kDoublings;             // 65536
+constexpr std::uint64_t kSmallTotal = kFirstBlock * ((1u << (kDoublings + 1)) - 1);  // 131008
+
+std::uint64_t mix(std::uint64_t x) {
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return x;
+}
+}  // namespace
+
+SetTable::SetTable(int key_words, int payload_words)
+    : key_words_(key_words), rec_words_(key_words + payload_words) {
+  index_.assign(64, 0);
+}
+
+std::uint64_t* SetTable::locate(std::uint64_t id) const {
+  std::uint64_t b, off;
+  if (id < kSmallTotal) {
+    b = static_cast<std::uint64_t>(std::bit_width(id / kFirstBlock + 1) - 1);
+    off = id - kFirstBlock * ((std::uint64_t{1} << b) - 1);
+  } else {
+    b = kDoublings + 1 + (id - kSmallTotal) / kBigBlock;
+    off = (id - kSmallTotal) % kBigBlock;
+  }
+  return blocks_[b].get() + off * rec_words_;
+}
+
+std::uint64_t SetTable::hash(const std::uint64_t* key) const {
+  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+  for (int i = 0; i < key_words_; ++i) h = mix(h ^ key[i]) + static_cast<std::uint64_t>(i);
+  return h;
+}
+
+std::uint64_t SetTable::slot_of(std::uint64_t h, std::uint64_t cap) const {
+  return static_cast<std::uint64_t>((static_cast<unsigned __int128>(h) * cap) >> 64);
+}
+
+std::int64_t SetTable::find(const std::uint64_t* key) const {
+  const std::uint64_t cap = index_.size();
+  std::uint64_t s = slot_of(hash(key), cap);
+  const std::size_t kb = sizeof(std::uint64_t) * key_words_;
+  while (true) {
+    const std::uint32_t v = index_[s];
+    if (v == 0) return -1;
+    if (std::memcmp(locate(v - 1), key, kb) == 0) return static_cast<std::int64_t>(v - 1);
+    if (++s == cap) s = 0;
+  }
+}
+
+void SetTable::rebuild_index(std::uint64_t new_cap) {
+  std::vector<std::uint32_t> idx(new_cap, 0);
+  for (std::uint64_t id = 0; id < size_; ++id) {
+    std::uint64_t s = slot_of(hash(locate(id)), new_cap);
+    while (idx[s] != 0)
+      if (++s == new_cap) s = 0;
+    idx[s] = static_cast<std::uint32_t>(id + 1);
+  }
+  index_.swap(idx);
+}
+
+std::uint32_t SetTable::insert(const std::uint64_t* key, bool* inserted) {
+  const std::uint64_t cap = index_.size();
+  std::uint64_t s = slot_of(hash(key), cap);
+  const std::size_t kb = sizeof(std::uint64_t) * key_words_;
+  while (true) {
+    const std::uint32_t v = index_[s];
+    if (v == 0) break;
+    if (std::memcmp(locate(v - 1), key, kb) == 0) {
+      *inserted = false;
+      return v - 1;
+    }
+    if (++s == cap) s = 0;
+  }
+  // New record: make room in the arena.
+  const std::uint64_t id = size_;
+  if (id == allocated_) {
+    const std::size_t b = blocks_.size();
+    const std::uint64_t c = b <= static_cast<std::size_t>(kDoublings) ? (kFirstBlock << b) : kBigBlock;
+    blocks_.emplace_back(new std::uint64_t[c * rec_words_]);
+    block_cap_.push_back(c);
+    allocated_ += c;
+  }
+  std::uint64_t* r = locate(id);
+  std::memcpy(r, key, kb);
+  std::memset(r + key_words_, 0, sizeof(std::uint64_t) * (rec_words_ - key_words_));
+  index_[s] = static_cast<std::uint32_t>(id + 1);
+  ++size_;
+  *inserted = true;
+  if (size_ * 5 > cap * 4) rebuild_index(cap * 2);  // load factor <= 0.8
+  return static_cast<std::uint32_t>(id);
+}
+
+void SetTable::shrink() {
+  if (!blocks_.empty()) {
+    std::uint64_t before = 0;
+    for (std::size_t b = 0; b + 1 < blocks_.size(); ++b) before += block_cap_[b];
+    const std::uint64_t used = size_ - before;
+    if (used < block_cap_.back()) {
+      std::unique_ptr<std::uint64_t[]> tight(new std::uint64_t[std::max<std::uint64_t>(used, 1) * rec_words_]);
+      std::memcpy(tight.get(), blocks_.back().get(), sizeof(std::uint64_t) * used * rec_words_);
+      blocks_.back() = std::move(tight);
+      allocated_ -= block_cap_.back() - used;
+      block_cap_.back() = used;
+    }
+  }
+  const std::uint64_t tight_cap = std::max<std::uint64_t>(8, size_ + size_ / 4 + 1);  // load ~0.8
+  if (tight_cap < index_.size()) rebuild_index(tight_cap);
+}
+
+std::uint64_t SetTable::bytes() const {
+  return allocated_ * rec_words_ * sizeof(std::uint64_t) + index_.capacity() * sizeof(std::uint32_t) +
+         blocks_.capacity() * sizeof(void*) + block_cap_.capacity() * sizeof(std::uint64_t);
+}
+
+// ============================================================ bounds ===
+
+BoundModel::BoundModel(const Problem& p, bool use_exit_bound)
+    : n_(p.num_objects()), e_(p.num_exits()), words_((p.num_objects() + 63) / 64) {
+  use_exits_ = use_exit_bound && e_ > 1 && e_ <= kMaxBoundExits;
+  t_.assign(e_, std::vector<double>(e_, 0.0));
+  for (int i = 0; i < e_; ++i)
+    for (int j = 0; j < e_; ++j) t_[i][j] = p.travel(i, j);
+  cheapest_.assign(n_, kInf);
+  free_thr_.assign(n_, kInf);
+  const int subsets = use_exits_ ? (1 << e_) : 1;
+  min_in_.assign(static_cast<std::size_t>(n_) * subsets, kInf);
+  jumps_.assign(n_, 0);
+  for (int k = 0; k < n_; ++k) {
+    for (const auto& b : p.bounds(k)) {
+      cheapest_[k] = std::min(cheapest_[k], b.cost);
+      free_thr_[k] = std::min(free_thr_[k], b.cost - t_[b.enter][b.leave]);
+      if (use_exits_) {
+        for (int v = 0; v < subsets; ++v)
+          if ((v >> b.enter) & 1) {
+            double& m = min_in_[static_cast<std::size_t>(k) * subsets + v];
+            m = std::min(m, b.cost);
+          }
+        if (b.enter != b.leave) jumps_[k] |= std::uint64_t{1} << (b.enter * e_ + b.leave);
+      }
+    }
+    if (p.bounds(k).empty()) free_thr_[k] = -kInf;
+  }
+}
+
+double BoundModel::simple(const std::uint64_t* removed) const {
+  double s = 0.0;
+  for (int k = 0; k < n_; ++k)
+    if (!has_bit(removed, k)) s += cheapest_[k];
+  return s;
+}
+
+double BoundModel::lower_bound(const std::uint64_t* removed, int exit) const {
+  const double base = simple(removed);
+  if (!use_exits_) return base;
+  const int E = e_;
+  const int subsets = 1 << E;
+  double sum[1 << kMaxBoundExits];
+  for (int v = 0; v < subsets; ++v) sum[v] = 0.0;
+  std::uint64_t jumps = 0;
+  for (int k = 0; k < n_; ++k) {
+    if (has_bit(removed, k)) continue;
+    const double* m = &min_in_[static_cast<std::size_t>(k) * subsets];
+    for (int v = 0; v < subsets; ++v) sum[v] += m[v];
+    jumps |= jumps_[k];
+  }
+  // Travel closure with zero-cost jumps (enter -> leave of remaining options).
+  double d[kMaxBoundExits][kMaxBoundExits];
+  for (int i = 0; i < E; ++i)
+    for (int j = 0; j < E; ++j) d[i][j] = ((jumps >> (i * E + j)) & 1) ? 0.0 : t_[i][j];
+  for (int k = 0; k < E; ++k)
+    for (int i = 0; i < E; ++i)
+      for (int j = 0; j < E; ++j)
+        if (d[i][k] + d[k][j] < d[i][j]) d[i][j] = d[i][k] + d[k][j];
+  // Held-Karp: best[V][last] = shortest walk from `exit` visiting V, ending at last.
+  double best[1 << kMaxBoundExits][kMaxBoundExits];
+  for (int v = 0; v < subsets; ++v)
+    for (int i = 0; i < E; ++i) best[v][i] = kInf;
+  best[1 << exit][exit] = 0.0;
+  double h = kInf;
+  for (int v = 0; v < subsets; ++v) {
+    if (!((v >> exit) & 1)) continue;
+    double walk = kInf;
+    for (int last = 0; last < E; ++last) {
+      const double b = best[v][last];
+      if (b == kInf) continue;
+      walk = std::min(walk, b);
+      for (int x = 0; x < E; ++x) {
+        if ((v >> x) & 1) continue;
+        double& nb = best[v | (1 << x)][x];
+        nb = std::min(nb, b + d[last][x]);
+      }
+    }
+    h = std::min(h, walk + sum[v]);
+  }
+  return std::max(base, h);
+}
+
+// ============================================================ helpers ===
+
+bool greedy_complete(const Problem& p, ObjectSet removed, int exit, std::vector<Step>& steps) {
+  const int n = p.num_objects();
+  int left = n - removed.count();
+  std::vector<Move> moves;
+  while (left > 0) {
+    moves.clear();
+    p.available(removed, moves);
+    const Move* best = nullptr;
+    double best_c = kInf;
+    for (const auto& m : moves) {
+      const double c = p.travel(exit, m.enter) + m.cost;
+      if (!best || c < best_c ||
+          (c == best_c && (m.object < best->object || (m.object == best->object && m.option < best->option)))) {
+        best = &m;
+        best_c = c;
+      }
+    }
+    if (!best) return false;
+    steps.push_back(Step{best->object, best->option, best->enter, best->leave, best_c});
+    removed.add(best->object);
+    exit = best->leave;
+    --left;
+  }
+  return true;
+}
+
+Budget::Budget(const Limits& lim) : lim_(lim), t0_(std::chrono::steady_clock::now()) {}
+
+double Budget::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+}
+
+std::string Budget::check(std::uint64_t expanded, std::uint64_t stored, std::uint64_t bytes) {
+  if (expanded >= lim_.max_expansions) return "expansion-limit";
+  if (stored >= lim_.max_states) return "state-limit";
+  if (bytes >= lim_.max_bytes) return "memory-limit";
+  if (lim_.time_limit_s != kInf) {
+    if (timed_out_) return "time-limit";
+    if ((++calls_ & 255) == 0 && elapsed() >= lim_.time_limit_s) {
+      timed_out_ = true;
+      return "time-limit";
+    }
+  }
+  return "";
+}
+
+}  // namespace crp::exact
