@@ -168,14 +168,95 @@ Instance parse_instance(const json& doc, std::string_view source) {
   return inst;
 }
 
+namespace {
+
+// A SAX pass run only after json::parse failed: it tracks the JSON path of
+// the value being read, so that lexer-level errors (a syntax error, or a
+// number such as 1e999 that overflows a double, which nlohmann reports as
+// out_of_range rather than parse_error) are reported with a path too.
+class PathTracker : public nlohmann::json_sax<json> {
+ public:
+  std::string path_at_error;
+  std::string token;
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    value();
+    frames_.push_back({false, -1, ""});
+    return true;
+  }
+  bool key(string_t& k) override {
+    frames_.back().key = k;
+    return true;
+  }
+  bool end_object() override {
+    frames_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) override {
+    value();
+    frames_.push_back({true, -1, ""});
+    return true;
+  }
+  bool end_array() override {
+    frames_.pop_back();
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string& last_token, const nlohmann::detail::exception&) override {
+    // The failing value has not been counted yet: it is the next array slot.
+    std::string p;
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      if (f.array) {
+        p += '[';
+        p += std::to_string(f.index + (i + 1 == frames_.size() ? 1 : 0));
+        p += ']';
+      } else if (!f.key.empty()) {
+        if (!p.empty()) p += '.';
+        p += f.key;
+      }
+    }
+    path_at_error = p;
+    token = last_token;
+    return false;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    long index;
+    std::string key;
+  };
+  bool value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return true;
+  }
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
 Instance parse_instance_text(std::string_view text, std::string_view source) {
   json doc;
   try {
     doc = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for e.g. 1e999
+    PathTracker tracker;
+    json::sax_parse(text.begin(), text.end(), &tracker, nlohmann::detail::input_format_t::json, true);
     std::string msg;
     if (!source.empty()) msg += std::string(source) + ": ";
-    msg += std::string("not valid JSON: ") + e.what();
+    msg += (tracker.path_at_error.empty() ? std::string("(document)") : tracker.path_at_error) + ": ";
+    if (e.id == 406)
+      msg += "not valid JSON: the number '" + tracker.token +
+             "' is out of the range of a double (numbers must be finite): " + e.what();
+    else
+      msg += std::string("not valid JSON: ") + e.what();
     throw InputError(msg);
   }
   return parse_instance(doc, source);
