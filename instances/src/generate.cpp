@@ -26,10 +26,8 @@ Formula generate(const GenSpec& spec, GenReport* report) {
   for (double p : mix)
     if (!(p >= 0.0) || !std::isfinite(p)) throw UsageError("mpsat generate: clause-size mix entries must be finite and >= 0");
   const int n = spec.vars;
-  const int max_k = std::min(3, n);
-  double total = 0;
-  for (int k = 1; k <= max_k; ++k) total += mix[k - 1];
-  if (!(total > 0)) throw UsageError("mpsat generate: the clause-size mix gives no weight to sizes 1.." + std::to_string(max_k));
+  const double total = mix[0] + mix[1] + mix[2];
+  if (!(total > 0)) throw UsageError("mpsat generate: the clause-size mix gives no weight to any size");
 
   detail::Rng rng(spec.seed);
   GenReport rep;
@@ -63,8 +61,9 @@ Formula generate(const GenSpec& spec, GenReport* report) {
   for (int i = 0; i < spec.clauses; ++i) {
     double r = rng.unit() * total;
     int k = 1;
-    while (k < max_k && r >= mix[k - 1]) r -= mix[k++ - 1];
+    while (k < 3 && r >= mix[k - 1]) r -= mix[k++ - 1];
     while (k > 1 && mix[k - 1] <= 0) --k;  // rounding guard
+    k = std::min(k, n);                    // fewer than 3 variables: capped
     bool positive = rng.below(2) == 1;
     if (!any_true) positive = false;
     if (!any_false) positive = true;
