@@ -63,6 +63,23 @@ void candidates(const Problem& p, const ObjectSet& removed, int exit,
   std::sort(out.begin(), out.end(), before);
 }
 
+double excess(const Candidate& c, const ObjectBounds& b) {
+  return c.step - b.min_cost[c.move.object];
+}
+
+std::size_t least_excess(const std::vector<Candidate>& cand, const ObjectBounds& b) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < cand.size(); ++i)
+    if (excess(cand[i], b) < excess(cand[best], b)) best = i;
+  return best;
+}
+
+void sort_by_excess(std::vector<Candidate>& cand, const ObjectBounds& b) {
+  std::stable_sort(cand.begin(), cand.end(), [&](const Candidate& x, const Candidate& y) {
+    return excess(x, b) < excess(y, b);
+  });
+}
+
 Step to_step(const Candidate& c) {
   return Step{c.move.object, c.move.option, c.move.enter, c.move.leave, c.step};
 }

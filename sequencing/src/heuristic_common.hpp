@@ -61,6 +61,14 @@ bool before(const Candidate& a, const Candidate& b);
 void candidates(const Problem& p, const ObjectSet& removed, int exit,
                 std::vector<Move>& scratch, std::vector<Candidate>& out);
 
+// The remaining-bound ("least excess") preference: the move whose step cost
+// exceeds its object's cheapest bound the least, i.e. the smallest
+// step + remaining bound afterwards. Ties go to the earlier candidate.
+double excess(const Candidate& c, const ObjectBounds& b);
+std::size_t least_excess(const std::vector<Candidate>& cand, const ObjectBounds& b);
+// Stable reorder of sorted candidates by excess (ties keep the `before` order).
+void sort_by_excess(std::vector<Candidate>& cand, const ObjectBounds& b);
+
 Step to_step(const Candidate& c);
 
 // Finishes a result whose plan is complete: status feasible, cost = sum of

@@ -3,8 +3,9 @@
 // Kocsis & Szepesvari, paper ref. [14]). One tree is grown from the start
 // state for `iterations` iterations; each iteration selects a path by UCT on
 // normalised plan costs, expands one leaf, and completes the plan with an
-// epsilon-greedy rollout. The answer is the cheapest complete plan seen. The
-// first rollout is purely greedy, so mcts is never worse than `greedy`.
+// epsilon-greedy rollout (least-excess policy, see heuristic_common.hpp). The
+// answer is the cheapest complete plan seen. Two deterministic plans seed it
+// (plain greedy and least-excess), so mcts is never worse than `greedy`.
 // Deterministic: the only randomness is a std::mt19937_64 seeded with the
 // `seed` parameter, or with RunOptions::seed when that parameter is 0.
 #include "heuristic_common.hpp"
@@ -76,6 +77,31 @@ Result run_mcts(const Problem& p, const ParamValues& pv, const RunOptions& opt) 
     return r;
   };
 
+  // Two deterministic complete plans seed the incumbent: plain greedy (so
+  // mcts is never worse than `greedy`) and the least-excess policy.
+  for (int policy = 0; policy < 2; ++policy) {
+    ObjectSet set(n);
+    int exit = p.start();
+    steps.clear();
+    double g = 0.0;
+    for (int removed = 0; removed < n; ++removed) {
+      if (!budget.spend()) return stopped(budget.reason());
+      heur::candidates(p, set, exit, scratch, cand);
+      if (cand.empty()) return dead_end();
+      const auto& c = cand[policy == 0 ? 0 : heur::least_excess(cand, bounds)];
+      steps.push_back(heur::to_step(c));
+      set.add(c.move.object);
+      exit = c.move.leave;
+      g += c.step;
+    }
+    if (g < best) {
+      best = g;
+      best_steps = steps;
+    }
+    cmin = std::min(cmin, g);
+    cmax = std::max(cmax, g);
+  }
+
   for (std::uint64_t it = 0; it < iterations && !nodes[0].done; ++it) {
     ObjectSet set(n);
     int exit = p.start();
@@ -101,6 +127,7 @@ Result run_mcts(const Problem& p, const ParamValues& pv, const RunOptions& opt) 
         if (!budget.spend()) return stopped(budget.reason());
         heur::candidates(p, set, exit, scratch, cand);
         if (cand.empty()) return dead_end();  // no plan exists (Prop. 1)
+        heur::sort_by_excess(cand, bounds);
         const std::uint64_t bytes = (nodes.size() + cand.size()) * sizeof(Node);
         if (nodes.size() + cand.size() > opt.limits.max_states || bytes > opt.limits.max_bytes) {
           tree_full = true;  // keep iterating, with rollouts from the current leaves
@@ -148,15 +175,14 @@ Result run_mcts(const Problem& p, const ParamValues& pv, const RunOptions& opt) 
       if (pick < 0) break;  // unreachable: a node whose children are all done is done
       descend(pick);
     }
-    // Rollout: epsilon-greedy completion (purely greedy in the first iteration).
+    // Rollout: epsilon-greedy completion under the remaining-bound policy.
     const bool leaf_terminal = removed == n;
-    const double eps = it == 0 ? 0.0 : epsilon;
     while (removed < n) {
       if (!budget.spend()) return stopped(budget.reason());
       heur::candidates(p, set, exit, scratch, cand);
       if (cand.empty()) return dead_end();
-      std::size_t k = 0;
-      if (coin() < eps) k = static_cast<std::size_t>(rng() % cand.size());
+      const std::size_t k = coin() < epsilon ? static_cast<std::size_t>(rng() % cand.size())
+                                             : heur::least_excess(cand, bounds);
       const auto& c = cand[k];
       steps.push_back(heur::to_step(c));
       set.add(c.move.object);
