@@ -329,7 +329,10 @@ json plan_to_json(const Problem& p, std::string_view instance_name, const Solver
   }
   plan["params"] = params;
   std::uint64_t seed = opt.seed;
-  if (auto it = choice.params.find("seed"); it != choice.params.end()) seed = static_cast<std::uint64_t>(it->second);
+  // A solver's own `seed` parameter overrides the run seed; 0 means "not given"
+  // (mcts: seed 0 = use --seed), so the plan records the seed actually used.
+  if (auto it = choice.params.find("seed"); it != choice.params.end() && it->second != 0)
+    seed = static_cast<std::uint64_t>(it->second);
   plan["seed"] = seed;
   plan["status"] = std::string(status_name(r.status));
   const bool has_plan = r.status == Status::optimal || r.status == Status::feasible;

@@ -340,3 +340,14 @@ TEST_CASE("parameter tables bound the heuristics' parameters") {
   CHECK(parse_solver_spec("beam").params.at("width") == 64);
   for (const char* s : {"greedy", "lookahead", "beam", "mcts"}) CHECK_FALSE(find_solver(s)->exact);
 }
+
+TEST_CASE("an mcts plan records the seed it actually used") {
+  Instance in = random_small(6, 2, 79);
+  AbstractProblem p(in);
+  RunOptions opt;
+  opt.seed = 17;
+  auto dflt = parse_solver_spec("mcts:iterations=10");
+  CHECK(plan_to_json(p, "x", dflt, opt, solve(p, dflt, opt)).at("seed") == 17);
+  auto own = parse_solver_spec("mcts:iterations=10,seed=5");
+  CHECK(plan_to_json(p, "x", own, opt, solve(p, own, opt)).at("seed") == 5);
+}
