@@ -1,0 +1,210 @@
+// Public interface of the geometric pipeline (paper Sections 2 and 3.2):
+// crp-scene v1 files (docs/scene.md), exact shortest paths for a disc robot
+// on a visibility graph, antipodal 2-finger grasp sampling, and the cost
+// oracle SceneProblem that feeds every solver through crp::Problem.
+// Plain data types only; CGAL and Boost.Graph stay inside geometry/src.
+#pragma once
+
+#include <crp/error.hpp>
+#include <crp/sequencing.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace crp::geo {
+
+struct Point {
+  double x = 0.0;
+  double y = 0.0;
+};
+// A simple polygon, counter-clockwise after parsing, no repeated last vertex.
+using Polygon = std::vector<Point>;
+
+// ---------------------------------------------------------------- scene ---
+
+struct Exit {
+  std::string name;
+  Point a, b;        // the opening, a segment on one workspace edge
+  int edge = 0;      // index i of the workspace edge (v[i], v[i+1]) holding it
+  Point mid() const { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
+};
+
+struct SceneObject {
+  std::string name;
+  Polygon shape;     // footprint on the ground plane (CCW)
+  int level = 0;     // stacking order: higher levels lie on top of lower ones
+  nlohmann::json source = nlohmann::json::object();  // the object as written (rectangle/piece/polygon)
+};
+
+struct Robot {
+  double radius = 30.0;                  // disc robot
+  std::optional<Point> footprint;        // optional rectangle (length, width) as {x, y}
+  // Radius the planner uses: the disc, or the disc circumscribing the footprint.
+  double planning_radius() const;
+};
+
+struct Gripper {
+  double max_opening = 40.0;  // widest object span the two fingers can grasp
+  double finger_width = 26.0; // finger size along the contact edge
+  double finger_depth = 14.0; // finger size along the closing direction
+  double reach = 48.0;        // distance from the base centre to the grasp centre
+};
+
+struct PlannerSettings {
+  int disc_sides = 16;                        // sides of the polygon circumscribing the robot disc
+  int grasp_positions = 3;                    // grasp samples per object edge
+  std::vector<double> base_angles{0.0, 15.0, -15.0};  // base directions (deg) relative to the grasp axis, both sides
+  double antipodal_tolerance = 5.0;           // max angle (deg) between the two contact normals' opposition
+};
+
+struct Scene {
+  std::string name;
+  Polygon workspace;
+  std::vector<Polygon> obstacles;
+  std::vector<std::string> obstacle_names;
+  std::vector<Exit> exits;
+  int start = 0;
+  std::vector<std::vector<double>> exit_travel;  // as given, or derived (travel_derived)
+  bool travel_derived = true;
+  std::vector<SceneObject> objects;
+  Robot robot;
+  Gripper gripper;
+  PlannerSettings planner;
+  nlohmann::json meta = nlohmann::json::object();
+};
+
+// crp-scene v1 (docs/scene.md). Every violation throws crp::InputError naming
+// the rule and the JSON path, e.g. "objects[2].polygon: self-intersecting".
+Scene parse_scene(const nlohmann::json& doc, std::string_view source = "");
+Scene read_scene(const std::string& path);
+nlohmann::json scene_to_json(const Scene& s);
+
+// Derived exit travel: shortest walk along the workspace boundary between
+// exit midpoints (the robot drives around the outside of the boundary).
+std::vector<std::vector<double>> boundary_travel(const Polygon& workspace, const std::vector<Exit>& exits);
+
+// ----------------------------------------------------------- geometry ---
+
+double polygon_area(const Polygon& p);  // signed, > 0 for CCW
+// Rectangle with centre, size (length along the angle, width across) and angle (deg).
+Polygon rectangle(Point centre, double length, double width, double angle_deg);
+// Tetris-like piece ("I","O","T","S","Z","L","J") of square cells, centred on
+// its bounding box centre, rotated by angle_deg. Throws InputError for an unknown kind.
+Polygon tetris_piece(std::string_view kind, Point centre, double cell, double angle_deg);
+
+// ---------------------------------------------------------- planning ---
+
+struct Grasp {
+  Point contact[2];       // the two finger contacts on the object's boundary
+  Point centre;           // midpoint of the contacts
+  Point axis;             // unit closing direction (contact[0] -> contact[1])
+  Polygon finger[2];      // finger footprints just outside the contacts
+};
+
+struct BasePose {
+  int grasp = 0;          // index into the object's grasps
+  Point at;               // base centre, at `reach` from the grasp centre
+};
+
+// The pipeline's answer for one step: where the robot grasps and stands, and
+// the two shortest paths (exit -> base, base -> exit).
+struct StepDetail {
+  bool ok = false;
+  Grasp grasp;
+  BasePose base;
+  std::vector<Point> path_in;
+  std::vector<Point> path_out;
+  double cost = kInf;     // length(path_in) + length(path_out)
+};
+
+struct OracleStats {
+  std::uint64_t queries = 0;      // available() calls
+  std::uint64_t cache_hits = 0;
+  std::uint64_t dijkstra_runs = 0;
+  std::size_t nodes = 0;          // visibility-graph nodes
+  std::size_t edges = 0;          // candidate edges (each with its blocker list)
+};
+
+// The cost oracle of a scene (paper Section 3.2). Options of every object are
+// indexed by (enter, leave): option = enter * num_exits + leave. The cost of
+// an option, given the removed set R, is min over usable base poses p of
+// d_R(enter, p) + d_R(p, leave), with d_R the exact shortest path among the
+// grown obstacles still present (the object itself stays an obstacle).
+class SceneProblem final : public Problem {
+ public:
+  explicit SceneProblem(const Scene& scene);
+  ~SceneProblem() override;
+  SceneProblem(const SceneProblem&) = delete;
+  SceneProblem& operator=(const SceneProblem&) = delete;
+
+  int num_objects() const override;
+  int num_exits() const override;
+  int start() const override;
+  double travel(int from, int to) const override;
+  void available(const ObjectSet& removed, std::vector<Move>& out) const override;
+  const std::vector<OptionBound>& bounds(int object) const override;
+  std::vector<std::vector<int>> interactions() const override;
+  std::string object_name(int k) const override;
+  std::string exit_name(int e) const override;
+
+  const Scene& scene() const;
+  // Every grasp sampled for object k (before any clearance check).
+  const std::vector<Grasp>& grasps(int k) const;
+  // Grasp, base pose and paths realising option `option` of object k with
+  // `removed` gone; ok=false when that option is unavailable.
+  StepDetail detail(const ObjectSet& removed, int k, int option) const;
+  // Exact shortest path length between two points of the free space with
+  // `removed` gone (kInf when disconnected or a point is in collision).
+  double distance(const ObjectSet& removed, Point from, Point to, std::vector<Point>* path = nullptr) const;
+  OracleStats stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// ------------------------------------------------------ generators ---
+
+struct SceneGenSpec {
+  std::string setting = "SRN";  // S|C, R|A, O|N (paper Section 6.1)
+  int objects = 10;             // 1..100 (the paper uses 5-40)
+  int exits = 1;                // 1..4
+  int obstacles = 0;            // static rectangular obstacles
+  double pieces = 0.0;          // fraction of objects that are Tetris-like pieces
+  double size = 0.0;            // workspace side; 0 = chosen from the object count
+  std::uint64_t seed = 1;
+};
+// Deterministic in spec (seed included); throws UsageError for a bad spec.
+Scene generate_scene(const SceneGenSpec& spec);
+
+// The paper's first author's test-case text format (docs/scene.md#import).
+// exit_specs: "top", "bottom", "left", "right" (midpoint of that side) or
+// "x1,y1,x2,y2"; empty means one exit at the midpoint of the top side.
+struct ImportOptions {
+  std::vector<std::string> exits;
+  double exit_width = 0.0;      // 0 = 4 x robot radius
+  Gripper gripper;              // authors' constants by default
+};
+Scene import_authors(const std::string& text, const ImportOptions& opt, std::string_view source = "");
+
+// --------------------------------------------------------- rendering ---
+
+// Draws the scene and, if given, a plan produced by `crp scene solve` (its
+// steps' grasp, base and path fields) to PNG or SVG, chosen by the file
+// extension. `upto` < 0 draws the whole plan, else the state before step
+// `upto` (objects removed so far greyed out, the step's grasp and paths).
+void render(const Scene& s, const nlohmann::json* plan, const std::string& out_path, int upto = -1,
+            int pixels = 900);
+
+// crp-plan v1 of a scene solve: plan_to_json plus, per step, the grasp, base
+// pose and paths (from SceneProblem::detail along the plan).
+nlohmann::json scene_plan_to_json(const SceneProblem& p, const SolverChoice& choice, const RunOptions& opt,
+                                  const Result& r);
+
+}  // namespace crp::geo
