@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The README's main command: install, build (Release), then run the toolkit's
+# default demonstration on the paper's Fig. 4 formula (Section 4):
+#   validate + decide it with CryptoMiniSat, reduce it to the gadget CRP,
+#   solve the CRP exactly, replay the plan with the independent checker,
+#   decode the plan back into an assignment, and verify the whole reduction
+#   (3 and 2 exits) against CryptoMiniSat. Outputs go to build/demo/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+CRP=build/bin/crp
+F=instances/data/fig4.cnf
+OUT=build/demo
+mkdir -p "$OUT"
+
+echo; echo "== 1. the formula (paper Fig. 4): validate, decide with CryptoMiniSat, draw"
+"$CRP" mpsat check "$F"
+rc=0; "$CRP" mpsat solve "$F" || rc=$?
+[ "$rc" -eq 10 ] || { echo "demo: expected SAT (exit 10), got exit $rc" >&2; exit 1; }
+"$CRP" mpsat render "$F" -o "$OUT/fig4-embedding.svg"
+
+echo; echo "== 2. reduce to the gadget CRP instance (Theorem 1, three exits)"
+"$CRP" reduce "$F" --abstract "$OUT/fig4-crp.json" --svg "$OUT/fig4-gadgets.svg"
+
+echo; echo "== 3. solve it exactly (astar, seed 1) and replay the plan independently"
+"$CRP" solve "$OUT/fig4-crp.json" --solver astar --seed 1 -o "$OUT/fig4-plan.json"
+"$CRP" check "$OUT/fig4-crp.json" "$OUT/fig4-plan.json"
+"$CRP" reduce "$F" --abstract "$OUT/fig4-crp.json" --decode "$OUT/fig4-plan.json"
+
+echo; echo "== 4. verify the reduction on this formula against CryptoMiniSat (3 and 2 exits)"
+"$CRP" verify reduction "$F" --exits both --no-progress --report "$OUT/fig4-verify.json"
+
+echo; echo "demo: all steps passed; outputs in $OUT/"
