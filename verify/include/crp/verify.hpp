@@ -1,0 +1,84 @@
+// `crp verify reduction`: cross-validates the NP-hardness reduction (paper
+// Section 4.4, Lemma 1, Theorem 1, Corollary 1) on many formulas. Ground truth
+// comes from CryptoMiniSat (crp_sat), optima from the exact solvers of the
+// suite and, on small instances, from an exhaustive plan-space search of this
+// module; plans are replayed by the independent checker (crp_check). A
+// failing formula is shrunk by delta debugging. docs/reduction.md.
+#pragma once
+
+#include <crp/mpsat.hpp>
+#include <crp/reduction.hpp>
+#include <crp/sequencing.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace crp::verify {
+
+struct Options {
+  reduction::Params params;            // construction, exits, numbers
+  std::string solver = "astar";        // exact solver for OPT (must be exact)
+  int dp_max_objects = 0;              // also run dp (and compare) up to this many objects; 0 = never
+  int allplans_max_objects = 16;       // exhaustive plan-space check up to this many objects
+  int forward_max_models = 64;         // forward certificates for up to this many models
+  int permutations = 1;                // extra exact solves on shuffled copies (tie breaking)
+  std::uint64_t seed = 1;              // for the shuffles
+  Limits limits;                       // per exact solve
+};
+
+enum class Outcome { pass, fail, unknown };
+std::string outcome_name(Outcome o);
+
+// The result for one formula. `claim` names the first claim that failed:
+//  valid      the reduced instance does not re-parse, or meta is incomplete
+//  threshold  CryptoMiniSat's answer != [OPT <= T]
+//  gap        UNSAT but OPT < T + unsat_gap
+//  lemma1     SAT but OPT < bound (Lemma 1's lower bound)
+//  solvers    two exact optima disagree
+//  forward    a satisfying assignment's plan is invalid or costs more than T
+//  backward   a plan of cost <= T decodes to a non-satisfying assignment
+struct FormulaCheck {
+  Outcome outcome = Outcome::pass;
+  std::string claim;
+  std::string message;
+  bool sat = false;
+  double opt = kInf;
+  double bound = 0.0, threshold = 0.0, unsat_gap = 0.0;
+  int vars = 0, clauses = 0, objects = 0;  // input formula size, instance objects
+  int models_checked = 0;                  // forward certificates replayed
+  int plans_decoded = 0;                   // plans passed through the backward map
+  bool allplans = false;                   // the exhaustive plan-space check ran
+  std::uint64_t expanded = 0;              // exact-solver expansions (sum)
+  double time_s = 0.0;
+  std::string instance_json;               // the reduced instance (for counterexamples)
+  std::string bad_plan_json;               // a plan that breaks the claim, if any
+};
+
+FormulaCheck check_formula(const mpsat::Formula& f, const Options& opt);
+
+// Delta debugging over clauses, variables and literals: the smallest valid
+// formula found that still fails with the same claim. `tests` counts the
+// candidate checks.
+struct Shrunk {
+  mpsat::Formula formula;
+  FormulaCheck check;
+  int tests = 0;
+};
+Shrunk shrink(const mpsat::Formula& f, const Options& opt, const std::string& claim, int max_tests = 2000);
+
+// ---- exhaustive plan space (small instances; independent of the solvers) --
+// Forward and backward shortest-path tables over (removed set, exit), with
+// the set as a bitmask (at most 24 objects). opt is the exact optimum; for
+// every state where the cap can be removed on a plan of cost <= limit,
+// `visit(before_cap_mask, plan_cost_through_it)` is called once per state.
+struct PlanSpace {
+  double opt = kInf;
+  std::uint64_t states = 0;
+};
+PlanSpace plan_space(const Instance& inst, int pivot_object, double limit,
+                     const std::function<bool(std::uint32_t before_pivot, double cost)>& visit,
+                     std::vector<Step>* witness);
+
+}  // namespace crp::verify

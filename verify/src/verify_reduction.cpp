@@ -1,0 +1,340 @@
+// The per-formula checks of `crp verify reduction` and the shrinker (paper
+// Section 4.4: Lemma 1's bound, Theorem 1's "SAT <=> OPT <= T", Corollary 1
+// with two exits; docs/reduction.md lists the claims). Ground truth for
+// satisfiability is CryptoMiniSat; optima come from the exact solver suite
+// and, on small instances, from plan_space(); every certificate plan is
+// replayed by crp::check, which shares no code with the solvers.
+#include <crp/check.hpp>
+#include <crp/sat.hpp>
+#include <crp/verify.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+namespace crp::verify {
+namespace {
+
+using nlohmann::json;
+using reduction::Reduced;
+
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(12);
+  os << x;
+  return os.str();
+}
+
+double plan_sum(const std::vector<Step>& s) {
+  double t = 0;
+  for (const Step& x : s) t += x.cost;
+  return t;
+}
+
+std::string assignment_text(const std::vector<bool>& a) {
+  std::string s;
+  for (std::size_t v = 1; v < a.size(); ++v) s += (s.empty() ? "" : " ") + std::string(a[v] ? "" : "-") + std::to_string(v);
+  return s;
+}
+
+// Deterministic Fisher-Yates (mt19937_64's sequence is fixed by the standard).
+template <class T>
+void shuffle_det(std::vector<T>& v, std::mt19937_64& rng) {
+  for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng() % i]);
+}
+
+// Solves a copy of `inst` with objects and options shuffled, and maps the
+// plan back to the original indices (a tie-breaking variation).
+Result solve_shuffled(const Instance& inst, const SolverChoice& ch, const RunOptions& ro, std::mt19937_64& rng) {
+  const int N = static_cast<int>(inst.objects.size());
+  std::vector<int> perm(N);  // perm[new] = old
+  for (int k = 0; k < N; ++k) perm[k] = k;
+  shuffle_det(perm, rng);
+  std::vector<int> inv(N);
+  for (int k = 0; k < N; ++k) inv[perm[k]] = k;
+  Instance s = inst;
+  std::vector<std::vector<int>> optperm(N);  // optperm[old object][new option] = old option
+  for (int k = 0; k < N; ++k) {
+    const Object& o = inst.objects[perm[k]];
+    std::vector<int> op(o.options.size());
+    for (std::size_t i = 0; i < op.size(); ++i) op[i] = static_cast<int>(i);
+    shuffle_det(op, rng);
+    Object no = o;
+    no.options.clear();
+    for (int oi : op) {
+      Option x = o.options[oi];
+      for (int& q : x.requires_) q = inv[q];
+      no.options.push_back(x);
+    }
+    s.objects[k] = no;
+    optperm[perm[k]] = op;
+  }
+  AbstractProblem prob(s);
+  Result r = solve(prob, ch, ro);
+  for (Step& st : r.steps) {
+    const int old = perm[st.object];
+    st.option = optperm[old][st.option];
+    st.object = old;
+  }
+  return r;
+}
+
+}  // namespace
+
+std::string outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::pass: return "pass";
+    case Outcome::fail: return "fail";
+    case Outcome::unknown: return "unknown";
+  }
+  return "?";
+}
+
+FormulaCheck check_formula(const mpsat::Formula& f, const Options& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  FormulaCheck c;
+  c.vars = f.num_vars;
+  c.clauses = static_cast<int>(f.clauses.size());
+  auto done = [&]() -> FormulaCheck& {
+    c.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return c;
+  };
+  const Reduced r = reduction::reduce(f, opt.params);
+  c.objects = static_cast<int>(r.instance.objects.size());
+  c.bound = r.bound;
+  c.threshold = r.threshold;
+  c.unsat_gap = r.unsat_gap;
+  const double T = r.threshold;
+  const double tol = 1e-9 * std::max(1.0, std::fabs(T));
+  const std::string text = instance_to_json(r.instance).dump();
+  c.instance_json = text;
+  auto fail = [&](const std::string& claim, const std::string& msg, const std::vector<Step>* plan) -> FormulaCheck& {
+    c.outcome = Outcome::fail;
+    c.claim = claim;
+    c.message = msg;
+    if (plan) c.bad_plan_json = reduction::plan_json_text(r, *plan, "verify-witness");
+    return done();
+  };
+
+  // 1. The reduced instance is a valid crp-abstract file with its meta keys.
+  Instance back;
+  try {
+    back = parse_instance_text(text, "reduced instance");
+  } catch (const InputError& e) {
+    return fail("valid", e.what(), nullptr);
+  }
+  for (const char* key : {"vars", "clauses", "w1", "w2", "eps", "bound", "threshold", "unsat_gap"})
+    if (!back.meta.contains(key) || !back.meta[key].is_number())
+      return fail("valid", std::string("meta.") + key + " is missing or not a number", nullptr);
+
+  // 2. Ground truth and exact optimum.
+  const sat::Answer ans = sat::solve(f.num_vars, f.clauses);
+  c.sat = ans.satisfiable;
+  const SolverChoice ch = parse_solver_spec(opt.solver);
+  if (!ch.info->exact) throw UsageError("verify reduction: solver '" + opt.solver + "' is not exact");
+  RunOptions ro;
+  ro.seed = opt.seed;
+  ro.limits = opt.limits;
+  AbstractProblem prob(back);
+  Result res = solve(prob, ch, ro);
+  c.expanded += res.expanded;
+  if (res.status == Status::infeasible) return fail("valid", "the exact solver says the instance is infeasible", nullptr);
+  if (res.status != Status::optimal) {
+    c.outcome = Outcome::unknown;
+    c.message = opt.solver + " stopped (" + (res.stop_reason.empty() ? std::string(status_name(res.status)) : res.stop_reason) +
+                ") at " + std::to_string(res.expanded) + " expansions";
+    return done();
+  }
+  c.opt = res.cost;
+  std::vector<std::pair<std::string, std::vector<Step>>> plans;
+  plans.push_back({opt.solver, res.steps});
+  if (std::fabs(plan_cost(prob, res.steps) - res.cost) > tol)
+    return fail("solvers", opt.solver + " reports cost " + num(res.cost) + " for a plan that costs " +
+                               num(plan_cost(prob, res.steps)), &res.steps);
+
+  // Exhaustive plan space on small instances: OPT, and every plan <= T.
+  std::vector<Step> witness;
+  std::string bad_decode;
+  if (c.objects <= opt.allplans_max_objects) {
+    c.allplans = true;
+    const PlanSpace ps = plan_space(
+        back, r.cap, T,
+        [&](std::uint32_t before, double cost) {
+          std::vector<bool> set(c.objects);
+          for (int k = 0; k < c.objects; ++k) set[k] = before >> k & 1u;
+          const auto d = reduction::decode_set(r, set);
+          ++c.plans_decoded;
+          if (reduction::satisfies(f, d.assignment)) return true;
+          bad_decode = "a plan of cost " + num(cost) + " <= T = " + num(T) + " decodes to [" +
+                       assignment_text(d.assignment) + "], which does not satisfy the formula";
+          return false;
+        },
+        &witness);
+    if (std::fabs(ps.opt - c.opt) > tol)
+      return fail("solvers", opt.solver + " optimum " + num(c.opt) + " but the exhaustive plan space gives " +
+                                 num(ps.opt), &res.steps);
+  }
+  if (opt.dp_max_objects > 0 && c.objects <= opt.dp_max_objects && opt.solver != "dp") {
+    const Result d = solve(prob, parse_solver_spec("dp"), ro);
+    c.expanded += d.expanded;
+    if (d.status == Status::optimal) {
+      if (std::fabs(d.cost - c.opt) > tol)
+        return fail("solvers", opt.solver + " optimum " + num(c.opt) + " but dp gives " + num(d.cost), &res.steps);
+      plans.push_back({"dp", d.steps});
+    }
+  }
+  std::mt19937_64 rng(opt.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(c.objects));
+  for (int p = 0; p < opt.permutations; ++p) {
+    const Result s = solve_shuffled(back, ch, ro, rng);
+    c.expanded += s.expanded;
+    if (s.status != Status::optimal) continue;
+    if (std::fabs(s.cost - c.opt) > tol)
+      return fail("solvers", opt.solver + " optimum " + num(c.opt) + " but on a shuffled copy " + num(s.cost),
+                  &s.steps);
+    plans.push_back({opt.solver + "-shuffled", s.steps});
+  }
+
+  // 3. Theorem 1 / Lemma 1 claims.
+  const bool within = c.opt <= T + tol;
+  if (within != c.sat)
+    return fail("threshold",
+                std::string("CryptoMiniSat says ") + (c.sat ? "SAT" : "UNSAT") + " but OPT = " + num(c.opt) +
+                    (within ? " <= " : " > ") + "T = " + num(T),
+                &res.steps);
+  if (!c.sat && c.opt < T + r.unsat_gap - tol)
+    return fail("gap", "UNSAT and OPT = " + num(c.opt) + " < T + unsat_gap = " + num(T + r.unsat_gap), &res.steps);
+  if (c.sat && r.m > 0 && c.opt < r.bound - tol)
+    return fail("lemma1", "SAT and OPT = " + num(c.opt) + " < the Lemma 1 bound " + num(r.bound), &res.steps);
+
+  // 4. Forward certificates, replayed by the independent checker.
+  if (c.sat) {
+    auto models = sat::all_models(f.num_vars, f.clauses, static_cast<std::size_t>(std::max(1, opt.forward_max_models)));
+    for (const auto& a : models) {
+      const auto steps = reduction::forward_plan(r, a);
+      const std::string ptxt = reduction::plan_json_text(r, steps, "reduction-forward");
+      const check::Verdict v = check::check_plan_text(text, ptxt);
+      ++c.models_checked;
+      if (!v.valid)
+        return fail("forward", "the forward plan of [" + assignment_text(a) + "] is rejected: " + v.message, &steps);
+      if (v.cost > T + tol)
+        return fail("forward", "the forward plan of [" + assignment_text(a) + "] costs " + num(v.cost) + " > T = " + num(T),
+                    &steps);
+      plans.push_back({"forward", steps});
+    }
+  }
+
+  // 5. Backward certificates: every plan found with cost <= T decodes to a model.
+  for (const auto& [who, steps] : plans) {
+    if (plan_sum(steps) > T + tol) continue;
+    const auto d = reduction::decode(r, steps);
+    ++c.plans_decoded;
+    if (!reduction::satisfies(f, d.assignment))
+      return fail("backward", "a plan of " + who + " costing " + num(plan_sum(steps)) + " <= T decodes to [" +
+                                  assignment_text(d.assignment) + "], which does not satisfy the formula",
+                  &steps);
+  }
+  if (!bad_decode.empty()) return fail("backward", bad_decode, &witness);
+  return done();
+}
+
+// ------------------------------------------------------------- shrink ---
+
+namespace {
+
+mpsat::Formula without_clauses(const mpsat::Formula& f, std::size_t from, std::size_t count) {
+  mpsat::Formula g = f;
+  g.comments.clear();
+  g.clauses.erase(g.clauses.begin() + from, g.clauses.begin() + std::min(f.clauses.size(), from + count));
+  return g;
+}
+
+// Removes variable v: its literals go (clauses left empty go too) or, with
+// drop_clauses, every clause that mentions it goes. Variables are renumbered.
+mpsat::Formula without_var(const mpsat::Formula& f, int v, bool drop_clauses) {
+  mpsat::Formula g;
+  g.num_vars = f.num_vars - 1;
+  auto rn = [&](int x) { return x > v ? x - 1 : x; };
+  for (const auto& c : f.clauses) {
+    std::vector<int> nc;
+    bool mentions = false;
+    for (int l : c) {
+      const int x = std::abs(l);
+      if (x == v) {
+        mentions = true;
+        continue;
+      }
+      nc.push_back(l > 0 ? rn(x) : -rn(x));
+    }
+    if ((mentions && drop_clauses) || nc.empty()) continue;
+    g.clauses.push_back(nc);
+  }
+  std::vector<int> order = f.order;
+  if (order.empty())
+    for (int x = 1; x <= f.num_vars; ++x) order.push_back(x);
+  for (int x : order)
+    if (x != v) g.order.push_back(rn(x));
+  return g;
+}
+
+bool valid_formula(const mpsat::Formula& f) {
+  try {
+    mpsat::validate(f);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+Shrunk shrink(const mpsat::Formula& f, const Options& opt, const std::string& claim, int max_tests) {
+  Shrunk s;
+  s.formula = f;
+  s.formula.comments.clear();
+  s.check = check_formula(s.formula, opt);
+  auto try_candidate = [&](const mpsat::Formula& g) {
+    if (s.tests >= max_tests || !valid_formula(g)) return false;
+    ++s.tests;
+    FormulaCheck c = check_formula(g, opt);
+    if (c.outcome != Outcome::fail || c.claim != claim) return false;
+    s.formula = g;
+    s.check = std::move(c);
+    return true;
+  };
+  bool changed = true;
+  while (changed && s.tests < max_tests) {
+    changed = false;
+    // Clauses, by halving chunks (ddmin).
+    for (std::size_t chunk = std::max<std::size_t>(1, s.formula.clauses.size() / 2); chunk >= 1; chunk /= 2) {
+      bool again = true;
+      while (again) {
+        again = false;
+        for (std::size_t from = 0; from < s.formula.clauses.size(); from += chunk)
+          if (try_candidate(without_clauses(s.formula, from, chunk))) {
+            again = changed = true;
+            break;
+          }
+      }
+      if (chunk == 1) break;
+    }
+    // Variables, with or without their clauses.
+    for (int v = s.formula.num_vars; v >= 1; --v)
+      for (bool drop : {true, false})
+        if (v <= s.formula.num_vars && try_candidate(without_var(s.formula, v, drop))) changed = true;
+    // Single literals.
+    for (std::size_t j = 0; j < s.formula.clauses.size(); ++j)
+      for (std::size_t l = 0; j < s.formula.clauses.size() && l < s.formula.clauses[j].size(); ++l) {
+        if (s.formula.clauses[j].size() < 2) break;
+        mpsat::Formula g = s.formula;
+        g.clauses[j].erase(g.clauses[j].begin() + l);
+        if (try_candidate(g)) changed = true;
+      }
+  }
+  return s;
+}
+
+}  // namespace crp::verify
