@@ -77,23 +77,32 @@ struct SolveArgs {
   std::string file;
   std::string solver = "astar";
   double time_limit = 0.0;  // 0: none
-  std::uint64_t seed = 1;
-  std::uint64_t max_states = 0;  // 0: the solver default
+  std::string seed = "1";   // parsed strictly: CLI11 would wrap "-5" into a huge unsigned
+  std::string max_states;   // empty: the solver default
   std::string out;
 };
+
+// A decimal unsigned 64-bit integer, nothing else (no sign, no spaces).
+std::uint64_t parse_count(const std::string& text, const char* option) {
+  std::uint64_t v = 0;
+  auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
+    throw UsageError(std::string(option) + " must be an integer in [0, 18446744073709551615], got '" + text + "'");
+  return v;
+}
 
 int run_solve(const SolveArgs& a, CLI::App* sub) {
   SolverChoice choice = parse_solver_spec(a.solver);  // UsageError first: nothing read yet
   RunOptions opt;
-  opt.seed = a.seed;
+  opt.seed = parse_count(a.seed, "--seed");
   if (sub->count("--time-limit")) {
     if (!std::isfinite(a.time_limit) || a.time_limit <= 0)
       throw UsageError("--time-limit must be a finite number of seconds > 0, got " + shortest(a.time_limit));
     opt.limits.time_limit_s = a.time_limit;
   }
   if (sub->count("--max-states")) {
-    if (a.max_states == 0) throw UsageError("--max-states must be at least 1");
-    opt.limits.max_states = a.max_states;
+    opt.limits.max_states = parse_count(a.max_states, "--max-states");
+    if (opt.limits.max_states == 0) throw UsageError("--max-states must be at least 1");
   }
   Instance inst = read_instance(a.file);
   AbstractProblem problem(inst);
@@ -102,7 +111,7 @@ int run_solve(const SolveArgs& a, CLI::App* sub) {
   const std::string text = plan.dump(2) + "\n";
   if (a.out.empty() || a.out == "-") std::cout << text << std::flush;
   else write_atomically({{a.out, text}});
-  std::cerr << "crp solve: solver=" << choice.info->name << " seed=" << plan.value("seed", a.seed)
+  std::cerr << "crp solve: solver=" << choice.info->name << " seed=" << plan.value("seed", opt.seed)
             << " status=" << status_name(r.status);
   if (plan.contains("cost")) std::cerr << " cost=" << shortest(r.cost);
   std::cerr << " expanded=" << r.expanded << " time_s=" << r.time_s;
@@ -120,7 +129,9 @@ int run_check(const std::string& instance, const std::string& plan) {
     std::cout << "invalid: " << v.message << "\n";
     return kExitInvalid;
   }
-  std::cout << "valid cost=" << shortest(v.cost) << "\n";
+  // A plan without steps (status infeasible or unknown) has no cost to print.
+  if (v.status == "infeasible" || v.status == "unknown") std::cout << "valid status=" << v.status << "\n";
+  else std::cout << "valid cost=" << shortest(v.cost) << "\n";
   return kExitOk;
 }
 

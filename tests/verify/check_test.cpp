@@ -76,6 +76,7 @@ TEST_CASE("a correct plan is valid and its replayed cost is returned") {
   CHECK(v.readable);
   CHECK(v.valid);
   CHECK(v.cost == 8.5);
+  CHECK(v.status == "optimal");
   // Another valid (non-optimal) order: b by option 0 first, then a.
   json p = good_plan();
   p["status"] = "feasible";

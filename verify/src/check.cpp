@@ -220,7 +220,7 @@ const json* optional_number(const json& p, const char* key) {
   return &*it;
 }
 
-double replay(const CInstance& ci, const json& p) {
+double replay(const CInstance& ci, const json& p, std::string& status_out) {
   if (!p.is_object()) bad_plan("", std::string("expected a JSON object, got ") + p.type_name());
   auto f = p.find("format");
   if (f == p.end()) bad_plan("", "missing required field 'format'");
@@ -234,6 +234,7 @@ double replay(const CInstance& ci, const json& p) {
   const std::string status = st->get<std::string>();
   if (status != "optimal" && status != "feasible" && status != "infeasible" && status != "unknown")
     bad_plan("status", "expected optimal, feasible, infeasible or unknown, got \"" + status + "\"");
+  status_out = status;
 
   if (auto in = p.find("instance"); in != p.end() && !in->is_null()) {
     if (!in->is_string()) bad_plan("instance", std::string("expected a string, got ") + in->type_name());
@@ -350,7 +351,7 @@ Verdict check_plan_text(const std::string& instance_json, const std::string& pla
   try {
     CInstance ci = read_instance_doc(parse_json(instance_json, "instance"));
     json plan = parse_json(plan_json, "plan");
-    v.cost = replay(ci, plan);
+    v.cost = replay(ci, plan, v.status);
     v.valid = true;
   } catch (const Malformed& m) {
     v.readable = false;

@@ -12,6 +12,7 @@ struct Verdict {
   bool valid = false;     // replay succeeded and the plan's claims hold
   double cost = 0.0;      // replayed cost
   std::string message;    // why invalid / unreadable
+  std::string status;     // the plan's status when it was read ("optimal", ..., "unknown")
 };
 
 // Both arguments are file contents (JSON text).
