@@ -33,6 +33,13 @@ SetTable::SetTable(int key_words, int payload_words)
   index_.assign(64, 0);
 }
 
+bool SetTable::same(std::uint64_t id, const std::uint64_t* key) const {
+  const std::uint64_t* r = locate(id);
+  for (int i = 0; i < key_words_; ++i)
+    if (r[i] != key[i]) return false;
+  return true;
+}
+
 std::uint64_t* SetTable::locate(std::uint64_t id) const {
   std::uint64_t b, off;
   if (id < kSmallTotal) {
@@ -58,11 +65,10 @@ std::uint64_t SetTable::slot_of(std::uint64_t h, std::uint64_t cap) const {
 std::int64_t SetTable::find(const std::uint64_t* key) const {
   const std::uint64_t cap = index_.size();
   std::uint64_t s = slot_of(hash(key), cap);
-  const std::size_t kb = sizeof(std::uint64_t) * key_words_;
   while (true) {
     const std::uint32_t v = index_[s];
     if (v == 0) return -1;
-    if (std::memcmp(locate(v - 1), key, kb) == 0) return static_cast<std::int64_t>(v - 1);
+    if (same(v - 1, key)) return static_cast<std::int64_t>(v - 1);
     if (++s == cap) s = 0;
   }
 }
@@ -85,7 +91,7 @@ std::uint32_t SetTable::insert(const std::uint64_t* key, bool* inserted) {
   while (true) {
     const std::uint32_t v = index_[s];
     if (v == 0) break;
-    if (std::memcmp(locate(v - 1), key, kb) == 0) {
+    if (same(v - 1, key)) {
       *inserted = false;
       return v - 1;
     }
@@ -106,7 +112,7 @@ std::uint32_t SetTable::insert(const std::uint64_t* key, bool* inserted) {
   index_[s] = static_cast<std::uint32_t>(id + 1);
   ++size_;
   *inserted = true;
-  if (size_ * 5 > cap * 4) rebuild_index(cap * 2);  // load factor <= 0.8
+  if (size_ * 2 > cap) rebuild_index(cap * 2);  // load factor <= 0.5 while growing
   return static_cast<std::uint32_t>(id);
 }
 
@@ -123,7 +129,7 @@ void SetTable::shrink() {
       block_cap_.back() = used;
     }
   }
-  const std::uint64_t tight_cap = std::max<std::uint64_t>(8, size_ + size_ / 4 + 1);  // load ~0.8
+  const std::uint64_t tight_cap = std::max<std::uint64_t>(8, size_ + size_ / 4 + 1);  // load ~0.8 (lookups only)
   if (tight_cap < index_.size()) rebuild_index(tight_cap);
 }
 
@@ -144,7 +150,7 @@ BoundModel::BoundModel(const Problem& p, bool use_exit_bound)
   free_thr_.assign(n_, kInf);
   const int subsets = use_exits_ ? (1 << e_) : 1;
   min_in_.assign(static_cast<std::size_t>(n_) * subsets, kInf);
-  jumps_.assign(n_, 0);
+  moving_.assign(n_, {});
   for (int k = 0; k < n_; ++k) {
     for (const auto& b : p.bounds(k)) {
       cheapest_[k] = std::min(cheapest_[k], b.cost);
@@ -155,7 +161,7 @@ BoundModel::BoundModel(const Problem& p, bool use_exit_bound)
             double& m = min_in_[static_cast<std::size_t>(k) * subsets + v];
             m = std::min(m, b.cost);
           }
-        if (b.enter != b.leave) jumps_[k] |= std::uint64_t{1} << (b.enter * e_ + b.leave);
+        if (b.enter != b.leave) moving_[k].push_back(b);
       }
     }
     if (p.bounds(k).empty()) free_thr_[k] = -kInf;
@@ -176,40 +182,58 @@ double BoundModel::lower_bound(const std::uint64_t* removed, int exit) const {
   const int subsets = 1 << E;
   double sum[1 << kMaxBoundExits];
   for (int v = 0; v < subsets; ++v) sum[v] = 0.0;
-  std::uint64_t jumps = 0;
+  int remaining[kMaxObjectsOnStack];
+  int nrem = 0;
+  std::vector<int> many;
   for (int k = 0; k < n_; ++k) {
     if (has_bit(removed, k)) continue;
     const double* m = &min_in_[static_cast<std::size_t>(k) * subsets];
     for (int v = 0; v < subsets; ++v) sum[v] += m[v];
-    jumps |= jumps_[k];
+    if (moving_[k].empty()) continue;
+    if (nrem < kMaxObjectsOnStack) remaining[nrem++] = k;
+    else many.push_back(k);
   }
-  // Travel closure with zero-cost jumps (enter -> leave of remaining options).
-  double d[kMaxBoundExits][kMaxBoundExits];
-  for (int i = 0; i < E; ++i)
-    for (int j = 0; j < E; ++j) d[i][j] = ((jumps >> (i * E + j)) & 1) ? 0.0 : t_[i][j];
-  for (int k = 0; k < E; ++k)
-    for (int i = 0; i < E; ++i)
-      for (int j = 0; j < E; ++j)
-        if (d[i][k] + d[k][j] < d[i][j]) d[i][j] = d[i][k] + d[k][j];
-  // Held-Karp: best[V][last] = shortest walk from `exit` visiting V, ending at last.
-  double best[1 << kMaxBoundExits][kMaxBoundExits];
-  for (int v = 0; v < subsets; ++v)
-    for (int i = 0; i < E; ++i) best[v][i] = kInf;
-  best[1 << exit][exit] = 0.0;
   double h = kInf;
   for (int v = 0; v < subsets; ++v) {
-    if (!((v >> exit) & 1)) continue;
-    double walk = kInf;
-    for (int last = 0; last < E; ++last) {
-      const double b = best[v][last];
-      if (b == kInf) continue;
-      walk = std::min(walk, b);
-      for (int x = 0; x < E; ++x) {
-        if ((v >> x) & 1) continue;
-        double& nb = best[v | (1 << x)][x];
-        nb = std::min(nb, b + d[last][x]);
+    if (!((v >> exit) & 1) || sum[v] == kInf) continue;
+    // Walk graph for V: travel*, plus for each remaining option a -> b with a
+    // in V a jump weighted by its excess over the object's cheapest in V.
+    double d[kMaxBoundExits][kMaxBoundExits];
+    for (int i = 0; i < E; ++i)
+      for (int j = 0; j < E; ++j) d[i][j] = t_[i][j];
+    auto add_jumps = [&](int k) {
+      const double mk = min_in_[static_cast<std::size_t>(k) * subsets + v];
+      for (const auto& b : moving_[k]) {
+        if (!((v >> b.enter) & 1)) continue;
+        const double w = b.cost - mk;
+        if (w < d[b.enter][b.leave]) d[b.enter][b.leave] = w;
+      }
+    };
+    for (int i = 0; i < nrem; ++i) add_jumps(remaining[i]);
+    for (int k : many) add_jumps(k);
+    for (int k = 0; k < E; ++k)
+      for (int i = 0; i < E; ++i)
+        for (int j = 0; j < E; ++j)
+          if (d[i][k] + d[k][j] < d[i][j]) d[i][j] = d[i][k] + d[k][j];
+    // Held-Karp over the subsets of V: shortest walk from `exit` visiting V.
+    double best[1 << kMaxBoundExits][kMaxBoundExits];
+    for (int u = 0; u < subsets; ++u)
+      for (int i = 0; i < E; ++i) best[u][i] = kInf;
+    best[1 << exit][exit] = 0.0;
+    for (int u = 0; u < subsets; ++u) {
+      if ((u & ~v) || !((u >> exit) & 1)) continue;
+      for (int last = 0; last < E; ++last) {
+        const double b = best[u][last];
+        if (b == kInf) continue;
+        for (int x = 0; x < E; ++x) {
+          if (((u >> x) & 1) || !((v >> x) & 1)) continue;
+          double& nb = best[u | (1 << x)][x];
+          nb = std::min(nb, b + d[last][x]);
+        }
       }
     }
+    double walk = kInf;
+    for (int last = 0; last < E; ++last) walk = std::min(walk, best[v][last]);
     h = std::min(h, walk + sum[v]);
   }
   return std::max(base, h);

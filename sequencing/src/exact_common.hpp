@@ -46,6 +46,7 @@ class SetTable {
 
  private:
   std::uint64_t* locate(std::uint64_t id) const;
+  bool same(std::uint64_t id, const std::uint64_t* key) const;
   std::uint64_t slot_of(std::uint64_t hash, std::uint64_t cap) const;
   std::uint64_t hash(const std::uint64_t* key) const;
   void rebuild_index(std::uint64_t new_cap);
@@ -61,12 +62,15 @@ class SetTable {
 
 // ------------------------------------------------------------ bounds ---
 // Admissible lower bounds on the cost to remove every object not in a set,
-// starting from a given exit (docs/solvers.md "Bounds"). Both are consistent.
+// starting from a given exit (docs/solvers.md "Bounds").
 //  - simple: sum over remaining objects of their cheapest option bound;
 //  - exits (|E| <= kMaxBoundExits): min over exit sets V containing the
-//    current exit of [shortest walk from the exit visiting V on travel* with
-//    zero-cost jumps enter->leave of remaining options] + sum over remaining
-//    objects of their cheapest option bound entering inside V.
+//    current exit of [shortest walk from the exit visiting V on travel* plus
+//    jumps enter->leave for the remaining options o entering inside V, each
+//    weighted c(o) - m_k(V)] + sum over remaining objects k of m_k(V), their
+//    cheapest option bound entering inside V.
+//  The simple bound is consistent; the exit bound is admissible (astar
+//  reopens states, so consistency is not needed).
 inline constexpr int kMaxBoundExits = 5;
 
 class BoundModel {
@@ -85,7 +89,8 @@ class BoundModel {
   std::vector<std::vector<double>> t_;
   std::vector<double> cheapest_;   // per object
   std::vector<double> min_in_;     // n * 2^E: cheapest bound entering inside V
-  std::vector<std::uint64_t> jumps_;  // per object: bit (a*E+b) for each bound a != b
+  std::vector<std::vector<OptionBound>> moving_;  // per object: its bounds with enter != leave
+  static constexpr int kMaxObjectsOnStack = 512;
   std::vector<double> free_thr_;
 };
 
