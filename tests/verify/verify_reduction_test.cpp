@@ -1,0 +1,148 @@
+// Tests of `crp verify reduction` (paper Section 4.4, Theorem 1, Corollary 1):
+// the harness passes a small random batch with the default (normalised)
+// construction for 3 and 2 exits, finds and shrinks counterexamples to the
+// paper's raw reading, its exhaustive plan-space search agrees with the
+// exact solver, and the CLI maps outcomes to exit codes and writes reports.
+#include <catch2/catch.hpp>
+
+#include <crp/check.hpp>
+#include <crp/mpsat.hpp>
+#include <crp/reduction.hpp>
+#include <crp/verify.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace vr = crp::verify;
+
+namespace {
+
+std::vector<crp::mpsat::Formula> batch(int count, std::uint64_t seed) {
+  std::vector<crp::mpsat::Formula> out;
+  for (int k = 0; k < count; ++k) {
+    crp::mpsat::GenSpec g;
+    g.vars = 1 + k % 4;
+    g.clauses = 2 + k % 5;
+    g.seed = seed + static_cast<std::uint64_t>(k);
+    out.push_back(crp::mpsat::generate(g));
+  }
+  return out;
+}
+
+int run(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WEXITSTATUS(rc);
+}
+
+}  // namespace
+
+TEST_CASE("verify reduction: a random batch passes every claim, 3 and 2 exits") {
+  for (int exits : {3, 2}) {
+    vr::Options opt;
+    opt.params.exits = exits;
+    opt.limits.max_states = 2'000'000;
+    int sat = 0, unsat = 0, allplans = 0, models = 0;
+    for (const auto& f : batch(40, 100)) {
+      const auto c = vr::check_formula(f, opt);
+      INFO(crp::mpsat::to_dimacs(f) << c.claim << ": " << c.message);
+      REQUIRE(c.outcome == vr::Outcome::pass);
+      (c.sat ? sat : unsat)++;
+      allplans += c.allplans;
+      models += c.models_checked;
+    }
+    CHECK(sat > 0);
+    CHECK(unsat > 0);   // both sides of the threshold were exercised
+    CHECK(allplans > 0);  // and the exhaustive plan space on some
+    CHECK(models > 0);
+  }
+}
+
+TEST_CASE("verify reduction: the raw paper reading fails, and the shrinker keeps a tiny failing formula") {
+  vr::Options opt;
+  opt.params.construction = crp::reduction::Construction::paper;
+  // (x2) (-x2) with x1 unused, padded with clauses that do not matter.
+  const auto f = crp::mpsat::parse("p cnf 3 4\n2 0\n-2 0\n2 3 0\n-3 0\n");
+  const auto c = vr::check_formula(f, opt);
+  REQUIRE(c.outcome == vr::Outcome::fail);
+  REQUIRE(!c.bad_plan_json.empty());
+  // The plan that breaks the claim replays as valid.
+  const auto v = crp::check::check_plan_text(c.instance_json, c.bad_plan_json);
+  CHECK(v.valid);
+  const auto s = vr::shrink(f, opt, c.claim);
+  CHECK(s.check.outcome == vr::Outcome::fail);
+  CHECK(s.check.claim == c.claim);
+  CHECK(s.formula.num_vars <= 2);
+  CHECK(s.formula.clauses.size() <= 2);
+  CHECK(s.tests > 0);
+  // Re-checking the shrunk formula from scratch still fails the same way.
+  const auto again = vr::check_formula(s.formula, opt);
+  CHECK(again.outcome == vr::Outcome::fail);
+  CHECK(again.claim == c.claim);
+  // The default construction passes the same formula.
+  CHECK(vr::check_formula(f, vr::Options{}).outcome == vr::Outcome::pass);
+}
+
+TEST_CASE("verify reduction: the threshold counterexample of the raw reading") {
+  vr::Options opt;
+  opt.params.construction = crp::reduction::Construction::paper;
+  const auto f = crp::mpsat::parse("p cnf 2 2\n2 0\n-2 0\n");
+  const auto c = vr::check_formula(f, opt);
+  REQUIRE(c.outcome == vr::Outcome::fail);
+  CHECK(c.claim == "threshold");
+  CHECK(!c.sat);
+  CHECK(c.opt <= c.threshold);
+}
+
+TEST_CASE("plan_space agrees with the exact solver and rebuilds witness plans") {
+  for (const auto& f : batch(12, 7)) {
+    const auto r = crp::reduction::reduce(f);
+    if (r.instance.objects.size() > 16) continue;
+    crp::AbstractProblem p(r.instance);
+    const auto res = crp::solve(p, crp::parse_solver_spec("astar"), crp::RunOptions{});
+    REQUIRE(res.status == crp::Status::optimal);
+    std::vector<crp::Step> witness;
+    int visited = 0;
+    const auto ps = vr::plan_space(
+        r.instance, r.cap, crp::kInf, [&](std::uint32_t, double) { return ++visited < 3; }, &witness);
+    CHECK(std::abs(ps.opt - res.cost) <= 1e-9);
+    CHECK(visited > 0);
+    if (visited == 3) {  // stopped: a witness through the third cap state
+      const auto v = crp::check::check_plan_text(crp::instance_to_json(r.instance).dump(),
+                                                 crp::reduction::plan_json_text(r, witness, "w"));
+      CHECK(v.valid);
+    }
+  }
+}
+
+TEST_CASE("crp verify reduction on the command line: exit codes, report, counterexample files") {
+  const std::string dir = std::string(CRP_TEST_TMP) + "/verify-reduction";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream os(dir + "/unused.cnf");
+    os << "p cnf 2 2\n2 0\n-2 0\n";
+  }
+  const std::string bin = CRP_BIN;
+  CHECK(run(bin + " verify reduction " + dir + "/unused.cnf --random 5 --seed 3 --exits both --no-progress --report " +
+            dir + "/ok.json > /dev/null 2>&1") == 0);
+  std::ifstream is(dir + "/ok.json");
+  const auto rep = nlohmann::json::parse(is);
+  CHECK(rep["counts"]["pass"] == 12);
+  CHECK(rep["counts"]["fail"] == 0);
+  CHECK(rep["seed"] == 3);
+  CHECK(rep["by_exits"].contains("2"));
+  CHECK(run(bin + " verify reduction " + dir + "/unused.cnf --construction paper --no-progress --counterexample-dir " +
+            dir + "/cex --report " + dir + "/bad.json > /dev/null 2>&1") == 1);
+  CHECK(std::filesystem::exists(dir + "/cex/cex-0-e3.cnf"));
+  CHECK(std::filesystem::exists(dir + "/cex/cex-0-e3.plan.json"));
+  const auto shrunk = crp::mpsat::read_file(dir + "/cex/cex-0-e3.cnf");
+  CHECK(shrunk.clauses.size() == 2);
+  CHECK(run(bin + " verify reduction " + dir + "/missing.cnf > /dev/null 2>&1") == 3);
+  CHECK(run(bin + " verify reduction --exits 4 " + dir + "/unused.cnf > /dev/null 2>&1") == 2);
+}
