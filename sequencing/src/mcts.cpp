@@ -234,7 +234,7 @@ SolverInfo mcts_solver() {
       {"c", false, 1.0, 0.0, 100.0, "exploration constant, applied to costs normalised to [0,1]"},
       {"seed", true, 0, 0, 9007199254740991.0,
        "PRNG seed for std::mt19937_64; 0 = use the run's --seed"},
-      {"epsilon", false, 0.1, 0.0, 1.0, "rollout: chance of a uniformly random move instead of the greedy one"},
+      {"epsilon", false, 0.1, 0.0, 1.0, "rollout: chance of a uniformly random move instead of the least-excess one"},
   };
   s.run = run_mcts;
   return s;
