@@ -254,3 +254,19 @@ TEST_CASE("crp export pddl writes both files and prints the scale; failures writ
   CHECK(run_crp("export pddl " + q(data("fig-example.json")) + " " + q(dom)).code == 2);
   CHECK(run_crp("export").code == 2);
 }
+
+TEST_CASE("crp solve and crp check handle a 256-object instance") {
+  crp::RandomSpec spec;
+  spec.objects = 256;
+  spec.exits = 3;
+  spec.seed = 5;
+  const std::string in = tmp("big256.json"), out = tmp("big256_plan.json");
+  write(in, crp::instance_to_json(crp::random_instance(spec)).dump());
+  Run r = run_crp("solve " + q(in) + " --solver greedy -o " + q(out));
+  REQUIRE(r.code == 0);
+  json plan = json::parse(slurp(out));
+  CHECK(plan["steps"].size() == 256);
+  Run c = run_crp("check " + q(in) + " " + q(out));
+  CHECK(c.code == 0);
+  CHECK(has(c.out, "valid cost="));
+}
