@@ -63,7 +63,7 @@ void write_text(const std::string& path, const std::string& text) {
 
 json largest_entry(const Item& it, const verify::FormulaCheck& c, int exits) {
   return {{"source", it.source}, {"exits", exits}, {"vars", c.vars}, {"clauses", c.clauses},
-          {"objects", c.objects}, {"opt", c.opt}, {"threshold", c.threshold}, {"time_s", c.time_s},
+          {"gadget_vars", c.gadget_vars}, {"gadget_clauses", c.gadget_clauses}, {"objects", c.objects}, {"opt", c.opt}, {"threshold", c.threshold}, {"time_s", c.time_s},
           {"dimacs", mpsat::to_dimacs(it.f)}};
 }
 
@@ -190,7 +190,8 @@ int run_verify(const VerifyArgs& a) {
             << " UNSAT; " << secs << " s\n";
   for (const char* k : {"sat", "unsat"})
     if (largest.contains(k))
-      std::cout << "  largest " << k << ": " << largest[k]["vars"] << " vars, " << largest[k]["clauses"] << " clauses, "
+      std::cout << "  largest " << k << ": " << largest[k]["vars"] << " vars, " << largest[k]["clauses"] << " clauses ("
+                << largest[k]["gadget_vars"] << "/" << largest[k]["gadget_clauses"] << " as gadgets), "
                 << largest[k]["objects"] << " objects (" << largest[k]["exits"] << " exits), "
                 << largest[k]["time_s"].get<double>() << " s\n";
   for (const auto& [claim, n] : by_claim) std::cout << "  failed claim " << claim << ": " << n << "\n";

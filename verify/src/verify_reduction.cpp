@@ -105,6 +105,8 @@ FormulaCheck check_formula(const mpsat::Formula& f, const Options& opt) {
   };
   const Reduced r = reduction::reduce(f, opt.params);
   c.objects = static_cast<int>(r.instance.objects.size());
+  c.gadget_vars = r.n;
+  c.gadget_clauses = r.m;
   c.bound = r.bound;
   c.threshold = r.threshold;
   c.unsat_gap = r.unsat_gap;

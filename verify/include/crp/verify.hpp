@@ -47,6 +47,7 @@ struct FormulaCheck {
   double opt = kInf;
   double bound = 0.0, threshold = 0.0, unsat_gap = 0.0;
   int vars = 0, clauses = 0, objects = 0;  // input formula size, instance objects
+  int gadget_vars = 0, gadget_clauses = 0; // after normalisation (n, m of the gadgets)
   int models_checked = 0;                  // forward certificates replayed
   int plans_decoded = 0;                   // plans passed through the backward map
   bool allplans = false;                   // the exhaustive plan-space check ran
