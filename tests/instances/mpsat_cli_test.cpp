@@ -110,7 +110,14 @@ TEST_CASE("cli mpsat solve: SAT-competition lines, exit 10 / 20 / 3", "[mpsat][c
   r = crp_run("mpsat solve " + tmp("big.cnf"));
   CHECK(r.code == 10);
   CHECK(model_satisfies(r.out, crp::mpsat::read_file(tmp("big.cnf"))));
-  for (const auto& line : {r.out.substr(0, r.out.find('\n'))}) CHECK(line.size() <= 80);
+  std::istringstream lines(r.out);
+  std::string line;
+  int v_lines = 0;
+  while (std::getline(lines, line)) {
+    CHECK(line.size() <= 80);
+    v_lines += line.rfind("v ", 0) == 0;
+  }
+  CHECK(v_lines > 1);
 }
 
 TEST_CASE("cli mpsat gen: settings, seed and planted assignment in comments", "[mpsat][cli]") {

@@ -71,6 +71,17 @@ TEST_CASE("generate: size mix and window", "[mpsat][gen]") {
   }
   CHECK(threes + rep.shrunk == 30);
   CHECK(threes >= 20);
+  // No weight on size 1: no unit clauses (the unit-free UNSAT-rich setting).
+  g.p1 = 0;
+  g.p2 = 0.6;
+  g.p3 = 0.4;
+  g.window = 2;
+  g.vars = 12;
+  g.clauses = 50;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    g.seed = seed;
+    for (const auto& c : generate(g).clauses) REQUIRE(c.size() >= 2);
+  }
   // Fewer than 3 variables: sizes are capped, never an invalid clause.
   g.vars = 2;
   for (const auto& c : generate(g).clauses) REQUIRE(c.size() <= 2);
