@@ -13,6 +13,8 @@
 namespace crp::mpsat {
 namespace {
 
+constexpr long long kMaxVars = 1 << 24;  // keeps per-variable tables small
+
 std::vector<std::string_view> split_ws(std::string_view line) {
   std::vector<std::string_view> out;
   std::size_t i = 0;
@@ -160,6 +162,9 @@ Formula parse(std::string_view text, std::string_view source) {
         long long n, m;
         if (tok.size() != 4 || tok[1] != "cnf" || !to_int(tok[2], n) || !to_int(tok[3], m) || n < 0 || m < 0)
           throw InputError(loc(src, lineno) + "syntax: expected 'p cnf <variables> <clauses>' with two non-negative integers, got '" + std::string(line) + "'");
+        if (n > kMaxVars)
+          throw InputError(loc(src, lineno) + "syntax: the p line declares " + std::to_string(n) +
+                           " variables; this toolkit accepts at most " + std::to_string(kMaxVars));
         p_line = lineno;
         f.num_vars = static_cast<int>(n);
         declared_clauses = m;

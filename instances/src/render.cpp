@@ -122,7 +122,11 @@ void vector_render(const Formula& f, const std::string& path,
   const Embedding e = embed(f);
   const Layout L = make_layout(f, e);
   cairo_surface_t* s = make(path.c_str(), L.width, L.height);
-  check(cairo_surface_status(s), path);
+  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+    const cairo_status_t st = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    check(st, path);
+  }
   cairo_t* cr = cairo_create(s);
   draw(cr, f, e, L);
   const cairo_status_t st = cairo_status(cr);
@@ -151,7 +155,13 @@ void render_png(const Formula& f, const std::string& path) {
   const double scale = 2;  // crisp on screens and on GitHub
   cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(L.width * scale),
                                                   static_cast<int>(L.height * scale));
-  check(cairo_surface_status(s), path);
+  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+    const cairo_status_t st = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    throw InputError(path + ": cannot draw a " + std::to_string(static_cast<long>(L.width * scale)) + " x " +
+                     std::to_string(static_cast<long>(L.height * scale)) + " pixel PNG (" + cairo_status_to_string(st) +
+                     "); use .svg or .pdf for large formulas");
+  }
   cairo_t* cr = cairo_create(s);
   cairo_scale(cr, scale, scale);
   draw(cr, f, e, L);

@@ -123,6 +123,7 @@ TEST_CASE("parse: garbage, empty files and bad p lines", "[mpsat][parse][invalid
   CHECK_THAT(error_of("p dnf 3 1\n1 0\n"), Contains("expected 'p cnf"));
   CHECK_THAT(error_of("p cnf -3 1\n1 0\n"), Contains("non-negative"));
   CHECK_THAT(error_of("p cnf 3 1\np cnf 3 1\n1 0\n"), Contains("second p line") && Contains(":2:"));
+  CHECK_THAT(error_of("p cnf 999999999 0\n"), Contains("at most"));
   CHECK_THAT(error_of("p cnf 3 1\n1 2\n"), Contains("not terminated by 0") && Contains(":2:"));
   CHECK_THAT(error_of("p cnf 3 1\ncomment without space\n1 0\n"), Contains("garbage token 'comment'"));
 }

@@ -63,4 +63,9 @@ TEST_CASE("render: errors", "[mpsat][render]") {
   CHECK_THROWS_AS(render(f, std::string(CRP_TEST_TMP) + "/x.bmp"), crp::UsageError);
   CHECK_THROWS_AS(render_svg(f, std::string(CRP_TEST_TMP) + "/no/such/dir/x.svg"), crp::InputError);
   CHECK_THROWS_AS(render_png(f, std::string(CRP_TEST_TMP) + "/no/such/dir/x.png"), crp::InputError);
+  // Too wide for a PNG surface: a clear input error, not a crash.
+  GenSpec g;
+  g.vars = 400;
+  g.clauses = 10;
+  CHECK_THROWS_WITH(render_png(generate(g), std::string(CRP_TEST_TMP) + "/wide.png"), Catch::Matchers::Contains("use .svg"));
 }
