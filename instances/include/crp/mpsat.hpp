@@ -32,7 +32,12 @@ std::string to_dimacs(const Formula& f);  // always writes the order line
 void validate(const Formula& f);
 
 // The planar embedding (variables on a line, positive clauses above,
-// negative below), as data for the reduction and the renderer.
+// negative below), as data for the reduction and the renderer. Clause
+// indices are 0-based. Leg order at a variable, left to right, on both
+// sides: clauses ending there (inner first), unit clauses (by index), the
+// clause having it as middle leg, clauses starting there (outer first).
+// Ties: a 3-clause is inside the 2-clause with the same span; of duplicate
+// 2-clauses the lower index is inner. docs/mpsat.md has the details.
 struct Embedding {
   std::vector<int> position;                // position[v], v in 1..N (index 0 unused)
   std::vector<bool> positive;               // per clause
