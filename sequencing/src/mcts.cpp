@@ -2,7 +2,7 @@
 // "Monte Carlo version of the multi-step best-first search" (UCT after
 // Kocsis & Szepesvari, paper ref. [14]). One tree is grown from the start
 // state for `iterations` iterations; each iteration selects a path by UCT on
-// normalised plan costs, expands one leaf, and completes the plan with an
+// normalised plan costs (with progressive widening), expands one leaf, and completes the plan with an
 // epsilon-greedy rollout (least-excess policy, see heuristic_common.hpp). The
 // answer is the cheapest complete plan seen. Two deterministic plans seed it
 // (plain greedy and least-excess), so mcts is never worse than `greedy`.
@@ -156,7 +156,11 @@ Result run_mcts(const Problem& p, const ParamValues& pv, const RunOptions& opt) 
       double pick_score = -kInf;
       const double log_n = std::log(static_cast<double>(std::max<std::uint64_t>(nd.visits, 1)));
       const double range = cmax - cmin;
+      // Progressive widening: a node visited N times offers only its first
+      // 1 + floor(sqrt(N)) children (least-excess order), more if those are done.
+      const int allowed = 1 + static_cast<int>(std::sqrt(static_cast<double>(nd.visits)));
       for (int j = nd.first_child; j < nd.first_child + nd.num_children; ++j) {
+        if (j - nd.first_child >= allowed && pick >= 0) break;
         const Node& ch = nodes[j];
         if (ch.done) continue;
         if (ch.visits == 0) {
