@@ -8,6 +8,8 @@
 #include "command.hpp"
 
 #include <crp/error.hpp>
+#include <crp/mpsat.hpp>
+#include <crp/reduction.hpp>
 #include <crp/sequencing.hpp>
 
 #include <algorithm>
@@ -33,6 +35,7 @@ struct BenchArgs {
   double max_gib = 8.0;
   std::string out;
   std::vector<int> sizes;
+  bool gadgets = false;
 };
 
 std::uint64_t seed_for(int n, int exits, int i) {
@@ -204,6 +207,59 @@ int run_bench(const BenchArgs& a) {
       std::cout.flush();
     }
   }
+  if (a.gadgets) {
+    // The reduction's gadget instances (paper Section 4, Theorem 1: three
+    // exits M, L, R) built from random MPSAT formulas (mpsat::generate).
+    md << "\nGadget instances of the reduction (`crp::reduction::reduce`, 3 exits, default Params) from "
+          "`mpsat::generate` formulas (vars, clauses; seed = 100 vars + i):\n\n";
+    md << "| vars | clauses | objects (median) | dp solved | dp time (median) | dp expanded | astar solved "
+          "| astar time (median) | astar expanded | expansions dp/astar |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    const std::vector<std::pair<int, int>> shapes = {{4, 4}, {6, 8}, {10, 15}, {14, 24}};
+    for (const auto& [vars, clauses] : shapes) {
+      std::vector<Run> dps, astars;
+      std::vector<double> objs, ratios;
+      for (int i = 0; i < seeds; ++i) {
+        mpsat::GenSpec g;
+        g.vars = vars;
+        g.clauses = clauses;
+        g.seed = static_cast<std::uint64_t>(100 * vars + i + 1);
+        const auto red = reduction::reduce(mpsat::generate(g));
+        const AbstractProblem prob(red.instance);
+        objs.push_back(prob.num_objects());
+        ro.seed = g.seed;
+        Run d{solve(prob, parse_solver_spec("dp"), ro)};
+        Run s{solve(prob, parse_solver_spec("astar"), ro)};
+        for (const Run* x : {&d, &s})
+          std::cout << "  gadget vars=" << vars << " clauses=" << clauses << " seed=" << g.seed
+                    << " objects=" << prob.num_objects() << " " << (x == &d ? "dp   " : "astar")
+                    << " status=" << status_name(x->r.status) << " cost=" << x->r.cost << " lb=" << x->r.lower_bound
+                    << " time=" << fmt(x->r.time_s, 3) << "s expanded=" << x->r.expanded
+                    << (x->r.stop_reason.empty() ? "" : " stop=" + x->r.stop_reason) << "\n";
+        if (d.r.status == Status::optimal && s.r.status == Status::optimal) {
+          if (std::fabs(d.r.cost - s.r.cost) > 1e-9 * std::max(1.0, d.r.cost))
+            throw std::logic_error("bench: dp and astar disagree on gadget seed " + std::to_string(g.seed));
+          ratios.push_back(static_cast<double>(d.r.expanded) / std::max<double>(1.0, s.r.expanded));
+        }
+        dps.push_back(std::move(d));
+        astars.push_back(std::move(s));
+      }
+      auto solved = [&](const std::vector<Run>& v) {
+        int c = 0;
+        for (const auto& x : v) c += x.solved();
+        return std::to_string(c) + "/" + std::to_string(v.size());
+      };
+      auto med_exp = [&](const std::vector<Run>& v) {
+        std::vector<double> x;
+        for (const auto& r : v) x.push_back(static_cast<double>(r.r.expanded));
+        return median(x);
+      };
+      md << "| " << vars << " | " << clauses << " | " << fmt(median(objs), 0) << " | " << solved(dps) << " | "
+         << median_time(dps, limit) << " | " << fmt_count(med_exp(dps)) << " | " << solved(astars) << " | "
+         << median_time(astars, limit) << " | " << fmt_count(med_exp(astars)) << " | "
+         << (ratios.empty() ? std::string("-") : fmt(median(ratios), 0) + "x") << " |\n";
+      std::cout.flush();
+    }
+  }
   md << "\nTimes are medians over the seeds, an unsolved run counting as slower than the limit. "
         "Expanded and stored are medians of (set, exit) states; bytes/state = dp peak table bytes / stored states. "
         "The expansion ratio is the median over seeds where both solvers proved the optimum. "
@@ -238,6 +294,7 @@ Registrar reg([](CLI::App& root, int* exit_code) {
   sub->add_option("--max-gib", a->max_gib, "memory cap of each solver's tables, GiB")->capture_default_str();
   sub->add_option("--sizes", a->sizes, "object counts (default 10 20 30 40 60)");
   sub->add_option("-o,--output", a->out, "also write the markdown table here");
+  sub->add_flag("--gadgets", a->gadgets, "also run both exact solvers on the reduction's gadget instances");
   sub->callback([a, exit_code] { *exit_code = run_bench(*a); });
 });
 

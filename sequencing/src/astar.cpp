@@ -171,6 +171,20 @@ Result Search::run() {
     }
     pay[3 * e + 1] |= kClosed;
     ++r.expanded;
+    if ((r.expanded & 4095) == 0) {
+      // Periodic rollout: complete the state being expanded greedily, which
+      // tightens the incumbent (pruning, and the plan returned if stopped).
+      std::vector<Step> steps = path_to(top.set, e);
+      ObjectSet s(n_);
+      std::memcpy(s.data(), nodes_.record(top.set), sizeof(std::uint64_t) * s.words());
+      if (exact::greedy_complete(p_, s, e, steps)) {
+        const double c = plan_cost(p_, steps);
+        if (c < ub) {
+          ub = c;
+          incumbent = std::move(steps);
+        }
+      }
+    }
     std::memcpy(key.data(), nodes_.record(top.set), sizeof(std::uint64_t) * W_);
     std::memcpy(cur.data(), key.data(), sizeof(std::uint64_t) * cur.words());
     const int depth = cur.count();
