@@ -49,10 +49,15 @@ Scene generate_scene(const SceneGenSpec& sp) {
   if (!(sp.pieces >= 0 && sp.pieces <= 1)) throw UsageError("pieces must be a fraction in [0, 1]");
   if (sp.size != 0 && !(sp.size >= 500 && sp.size <= 20000)) throw UsageError("size must be 0 (auto) or in [500, 20000]");
   const bool centred = st[0] == 'C', axis = st[1] == 'A', overlap = st[2] == 'O';
-  const double L = sp.size > 0 ? sp.size : std::round(10.0 * std::sqrt(std::max(sp.objects, 10) / 10.0)) * 100.0;
+  // Default room: about 200 x sqrt(N) on a side (at least 800), dense enough
+  // that objects block each other as in the paper's Fig. 10.
+  const double L = sp.size > 0 ? sp.size : std::max(800.0, std::round(2.5 * std::sqrt(sp.objects)) * 100.0);
   Rng rng{sp.seed};
 
   const double radius = 30, exit_w = 120;
+  // Draws until the scene is feasible. By the paper's Proposition 1 one
+  // greedy pass (remove anything removable, repeat) decides feasibility.
+  for (int attempt = 0;; ++attempt) {
   json j;
   j["format"] = "crp-scene";
   j["version"] = 1;
@@ -134,11 +139,11 @@ Scene generate_scene(const SceneGenSpec& sp) {
       if (tries > 20000)
         throw UsageError("could not place " + std::to_string(sp.objects) + " objects in setting " + st + "; use a larger --size");
       Point c;
-      if (overlap && !centres.empty() && rng.uniform() < 0.5) {
+      if (overlap && !centres.empty() && rng.uniform() < 0.35) {
         Point o = centres[rng.below(static_cast<int>(centres.size()))];
-        c = {o.x + rng.uniform(-60, 60), o.y + rng.uniform(-60, 60)};
+        c = {o.x + rng.uniform(-80, 80), o.y + rng.uniform(-80, 80)};
       } else if (centred) {
-        c = {L / 2 + rng.normal() * L / 12, L / 2 + rng.normal() * L / 12};
+        c = {L / 2 + rng.normal() * L / 7, L / 2 + rng.normal() * L / 7};
       } else {
         c = {rng.uniform(0, L), rng.uniform(0, L)};
       }
@@ -155,7 +160,7 @@ Scene generate_scene(const SceneGenSpec& sp) {
         p = rectangle(c, len, 30, ang);
         src = {{"center", {c.x, c.y}}, {"size", {len, 30}}, {"angle", ang}};
       }
-      if (!inside_margin(p) || near_exit(p, 3 * exit_w)) continue;
+      if (!inside_margin(p) || near_exit(p, 2 * exit_w)) continue;
       bool ok = true;
       for (const auto& o : obstacles) ok = ok && !interiors_overlap(o, p, 1e-6);
       int level = 0;
@@ -178,8 +183,20 @@ Scene generate_scene(const SceneGenSpec& sp) {
   j["objects"] = objs;
   j["meta"] = {{"generator",
                 {{"setting", st}, {"objects", sp.objects}, {"exits", sp.exits}, {"obstacles", sp.obstacles},
-                 {"pieces", sp.pieces}, {"size", L}, {"seed", sp.seed}}}};
-  return parse_scene(j, "generated scene");
+                 {"pieces", sp.pieces}, {"size", L}, {"seed", sp.seed}, {"attempt", attempt}}}};
+  Scene s = parse_scene(j, "generated scene");
+  SceneProblem p(s);
+  ObjectSet R(p.num_objects());
+  std::vector<Move> mv;
+  for (;;) {
+    mv.clear();
+    p.available(R, mv);
+    if (mv.empty()) break;
+    R.add(mv.front().object);
+  }
+  if (R.count() == p.num_objects()) return s;
+  if (attempt >= 200) throw UsageError("no feasible scene in 200 draws for setting " + st + "; use a larger --size");
+  }
 }
 
 }  // namespace crp::geo

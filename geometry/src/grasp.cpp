@@ -53,12 +53,14 @@ std::vector<Grasp> sample_grasps(const Polygon& P, const Gripper& g, int positio
       gr.contact[1] = c2;
       gr.centre = 0.5 * (c1 + c2);
       gr.axis = nin;
-      double ang = std::atan2(t.y, t.x) * 180.0 / std::numbers::pi;
-      gr.finger[0] = rectangle(c1 - (0.5 * g.finger_depth) * nin, g.finger_width, g.finger_depth, ang);
-      gr.finger[1] = rectangle(c2 + (0.5 * g.finger_depth) * nin, g.finger_width, g.finger_depth, ang);
+      // Each finger lies flat against its own contact edge, just outside it
+      // (the two edges may be a little off parallel, within the tolerance).
+      const double deg = 180.0 / std::numbers::pi;
+      gr.finger[0] = rectangle(c1 - (0.5 * g.finger_depth) * nin, g.finger_width, g.finger_depth, std::atan2(t.y, t.x) * deg);
+      gr.finger[1] = rectangle(c2 - (0.5 * g.finger_depth) * n2, g.finger_width, g.finger_depth, std::atan2(t2.y, t2.x) * deg);
       bool dup = false;
       for (const auto& o : out)
-        if (dist(o.centre, gr.centre) <= 1e-6 * len && std::abs(cross(o.axis, gr.axis)) < 1e-6) dup = true;
+        if (dist(o.centre, gr.centre) <= 1e-3 * len && std::abs(cross(o.axis, gr.axis)) < 1e-2) dup = true;
       if (!dup) out.push_back(gr);
     }
   }

@@ -83,7 +83,9 @@ struct SceneProblem::Impl {
   std::vector<std::vector<BaseCand>> bases;
   std::vector<int> blk;
   mutable Graph g;
-  std::vector<std::vector<OptionBound>> bnds;
+  mutable std::vector<std::vector<OptionBound>> bnds;  // computed on first use
+  mutable bool bnds_ready = false;
+  void compute_bounds() const;
   mutable std::unordered_map<std::string, std::vector<Move>> cache;
   mutable std::size_t cache_bytes = 0;
   mutable OracleStats st;
@@ -334,6 +336,10 @@ void SceneProblem::Impl::build() {
   g = Graph(V);
   for (std::size_t i = 0; i < V; ++i)
     for (std::size_t j = i + 1; j < V; ++j) {
+      // Shortest paths bend only at obstacle vertices: exits and base poses
+      // are path ends, so edges between two of them are needed only for the
+      // direct exit-to-base segment.
+      if (nodes[i].kind != kVertex && nodes[j].kind != kVertex && nodes[i].kind == nodes[j].kind) continue;
       if (!tangent_ok(nodes[i], nodes[j].p) || !tangent_ok(nodes[j], nodes[i].p)) continue;
       bool blocked = false;
       auto b = segment_blockers(nodes[i].p, nodes[j].p, blocked);
@@ -347,8 +353,11 @@ void SceneProblem::Impl::build() {
     }
   st.nodes = V;
   st.edges = boost::num_edges(g);
+}
 
+void SceneProblem::Impl::compute_bounds() const {
   // Lower bounds: each object with every other object removed (monotonicity).
+  bnds_ready = true;
   bnds.resize(n);
   for (int k = 0; k < n; ++k) {
     ObjectSet R(n);
@@ -375,7 +384,10 @@ const Scene& SceneProblem::scene() const { return impl_->s; }
 const std::vector<Grasp>& SceneProblem::grasps(int k) const { return impl_->grasps.at(k); }
 std::string SceneProblem::object_name(int k) const { return impl_->s.objects[k].name; }
 std::string SceneProblem::exit_name(int e) const { return impl_->s.exits[e].name; }
-const std::vector<OptionBound>& SceneProblem::bounds(int object) const { return impl_->bnds[object]; }
+const std::vector<OptionBound>& SceneProblem::bounds(int object) const {
+  if (!impl_->bnds_ready) impl_->compute_bounds();
+  return impl_->bnds[object];
+}
 OracleStats SceneProblem::stats() const { return impl_->st; }
 
 std::vector<std::vector<int>> SceneProblem::interactions() const {

@@ -59,7 +59,7 @@ struct Gripper {
 struct PlannerSettings {
   int disc_sides = 16;                        // sides of the polygon circumscribing the robot disc
   int grasp_positions = 3;                    // grasp samples per object edge
-  std::vector<double> base_angles{0.0, 15.0, -15.0};  // base directions (deg) relative to the grasp axis, both sides
+  std::vector<double> base_angles{0.0};  // base directions (deg) relative to the grasp axis, both sides
   double antipodal_tolerance = 5.0;           // max angle (deg) between the two contact normals' opposition
 };
 

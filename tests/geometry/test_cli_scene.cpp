@@ -1,0 +1,63 @@
+// `crp scene gen|info|solve|render|import` end to end through the binary
+// (CRP_BIN): exit codes (3 for a bad scene, 2 for bad usage) and outputs.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+int run(const std::string& args) {
+  std::string cmd = std::string(CRP_BIN) + " " + args + " >/dev/null 2>&1";
+  int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+std::string tmp(const std::string& name) { return std::string(CRP_TEST_TMP) + "/geometry-" + name; }
+nlohmann::json load(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+}  // namespace
+
+TEST_CASE("crp scene gen, solve and render", "[cli]") {
+  const std::string scene = tmp("srn6.json"), plan = tmp("srn6.plan.json"), png = tmp("srn6.png");
+  std::filesystem::remove(png);
+  REQUIRE(run("scene gen --setting SRN --objects 6 --exits 2 --size 700 --seed 4 -o " + scene) == 0);
+  REQUIRE(run("scene info " + scene) == 0);
+  REQUIRE(run("scene solve " + scene + " --solver astar -o " + plan) == 0);
+  auto p = load(plan);
+  CHECK(p["format"] == "crp-plan");
+  CHECK(p["status"] == "optimal");
+  CHECK(p["instance_format"] == "crp-scene");
+  REQUIRE(p["steps"].size() == 6);
+  double sum = 0;
+  for (const auto& st : p["steps"]) {
+    CHECK(st.contains("base"));
+    CHECK(st["grasp"]["contacts"].size() == 2);
+    CHECK(st["path_in"].size() >= 2);
+    CHECK(st["path_out"].size() >= 2);
+    sum += st["cost"].get<double>();
+  }
+  CHECK(sum == Approx(p["cost"].get<double>()));
+  REQUIRE(run("scene render " + scene + " " + plan + " -o " + png) == 0);
+  CHECK(std::filesystem::file_size(png) > 1000);
+}
+
+TEST_CASE("crp scene rejects bad scenes with exit code 3 and bad usage with 2", "[cli]") {
+  const std::string bad = tmp("bad.json");
+  {
+    std::ofstream out(bad);
+    out << R"({"format":"crp-scene","version":1,"workspace":[[0,0],[10,10],[10,0],[0,10]],
+      "exits":[],"start":"S","robot":{"radius":1},"gripper":{"max_opening":1,"finger":{"width":1,"depth":1},"reach":1},
+      "objects":[]})";
+  }
+  CHECK(run("scene info " + bad) == 3);
+  CHECK(run("scene solve " + bad) == 3);
+  CHECK(run("scene info " + tmp("does-not-exist.json")) == 3);
+  CHECK(run("scene gen --setting QQQ -o " + tmp("x.json")) == 2);
+  CHECK_FALSE(std::filesystem::exists(tmp("x.json")));
+  CHECK(run("scene solve " + bad + " --solver nosuch") == 2);
+}
