@@ -133,6 +133,9 @@ int run_verify(const VerifyArgs& a) {
       const std::string oc = verify::outcome_name(c.outcome);
       counts[oc]++;
       by_exits[ex][oc]++;
+      if (c.allplans) counts["all_plans_checked"]++;
+      counts["forward_plans"] += c.models_checked;
+      counts["plans_decoded"] += c.plans_decoded;
       if (c.outcome != verify::Outcome::unknown) {
         counts[c.sat ? "sat" : "unsat"]++;
         by_exits[ex][c.sat ? "sat" : "unsat"]++;
@@ -187,7 +190,10 @@ int run_verify(const VerifyArgs& a) {
   std::cout << "verify reduction: " << items.size() << " formulas x exits " << a.exits << " (construction "
             << a.construction << ", seed " << a.seed << "): " << counts["pass"] << " pass, " << counts["fail"]
             << " fail, " << counts["unknown"] << " unknown; " << counts["sat"] << " SAT, " << counts["unsat"]
-            << " UNSAT; " << secs << " s\n";
+            << " UNSAT; " << secs << " s\n"
+            << "  every plan <= T checked exhaustively on " << counts["all_plans_checked"] << " instances; "
+            << counts["forward_plans"] << " forward plans replayed; " << counts["plans_decoded"]
+            << " plans (or cap states) decoded\n";
   for (const char* k : {"sat", "unsat"})
     if (largest.contains(k))
       std::cout << "  largest " << k << ": " << largest[k]["vars"] << " vars, " << largest[k]["clauses"] << " clauses ("

@@ -330,6 +330,7 @@ Reduced reduce(const mpsat::Formula& f, const Params& p_in) {
   meta["clauses"] = m;
   meta["input_vars"] = f.num_vars;
   meta["input_clauses"] = f.clauses.size();
+  meta["formula"] = mpsat::to_dimacs(f);
   json elim = json::array();
   for (int v = 1; v <= f.num_vars; ++v) {
     if (r.forced[v] != 0) elim.push_back({{"var", v}, {"value", r.forced[v] > 0}, {"why", "pure"}});
