@@ -307,3 +307,25 @@ TEST_CASE("crp reduce on the command line") {
   CHECK(WEXITSTATUS(rc) == 3);
   CHECK(!std::filesystem::exists(dir + "/bad.json"));
 }
+
+TEST_CASE("shipped reduced instances are what crp reduce produces today") {
+  const std::string dir = std::string(CRP_SOURCE_DIR) + "/instances/data/";
+  struct Case {
+    std::string instance;
+    int exits;
+  };
+  for (const Case& c : {Case{"reduced-unsat_units.json", 3}, Case{"reduced-unsat_units-2exits.json", 2}}) {
+    INFO(c.instance);
+    const auto shipped = crp::read_instance(dir + c.instance);
+    red::Params p;
+    p.exits = c.exits;
+    const auto r = red::reduce(crp::mpsat::read_file(dir + "unsat_units.cnf"), p);
+    auto fresh = crp::instance_to_json(r.instance);
+    auto old = crp::instance_to_json(shipped);
+    fresh.erase("name");
+    old.erase("name");
+    CHECK(fresh == old);
+    // And the formula it came from is recorded in meta.
+    CHECK(crp::mpsat::parse(shipped.meta.at("formula").get<std::string>()).clauses.size() == 2);
+  }
+}

@@ -47,6 +47,8 @@ TEST_CASE("verify reduction: a random batch passes every claim, 3 and 2 exits") 
     vr::Options opt;
     opt.params.exits = exits;
     opt.limits.max_states = 2'000'000;
+    opt.dp_max_objects = 18;  // dp agrees with astar, and its plans are decoded too
+    opt.permutations = 2;     // shuffled copies: other tie-breaking
     int sat = 0, unsat = 0, allplans = 0, models = 0;
     for (const auto& f : batch(40, 100)) {
       const auto c = vr::check_formula(f, opt);
