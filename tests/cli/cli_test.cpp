@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -38,9 +39,11 @@ bool exists(const std::string& path) { return static_cast<bool>(std::ifstream(pa
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-// Runs `crp ARGS` with stdout and stderr captured in files.
+// Runs `crp ARGS` with stdout and stderr captured in files. The capture files
+// are named by process id, because ctest runs test cases in parallel.
 Run run_crp(const std::string& args) {
-  const std::string o = tmp("stdout.txt"), e = tmp("stderr.txt");
+  const std::string id = std::to_string(::getpid());
+  const std::string o = tmp("stdout-" + id + ".txt"), e = tmp("stderr-" + id + ".txt");
   std::string cmd = std::string("'") + CRP_BIN + "' " + args + " >'" + o + "' 2>'" + e + "'";
   int st = std::system(cmd.c_str());
   Run r;
@@ -96,7 +99,7 @@ TEST_CASE("crp solve writes a plan that crp check accepts, for every solver") {
   }
 }
 
-TEST_CASE("crp solve to stdout; seed and solver parameters are stored") {
+TEST_CASE("crp solve to stdout: seed and solver parameters are stored") {
   Run r = run_crp("solve " + q(data("fig-example.json")) + " --solver dp --seed 42");
   REQUIRE(r.code == 0);
   json plan = json::parse(r.out);
@@ -140,7 +143,7 @@ TEST_CASE("crp solve: usage errors exit 2 and write nothing") {
   CHECK(run_crp("frobnicate").code == 2);
 }
 
-TEST_CASE("crp solve: bad input exits 3 with one message naming the place; no output file") {
+TEST_CASE("crp solve: bad input exits 3 with one message naming the place and no output file") {
   json good = json::parse(slurp(data("fig-example.json")));
   struct Case {
     std::string text, expect;
@@ -220,7 +223,7 @@ TEST_CASE("crp check: 0 valid, 1 invalid, 3 unreadable, 2 usage") {
   CHECK(run_crp("check").code == 2);
 }
 
-TEST_CASE("crp export pddl writes both files and prints the scale; failures write neither") {
+TEST_CASE("crp export pddl writes both files and prints the scale, failures write neither") {
   const std::string dom = tmp("domain.pddl"), prob = tmp("problem.pddl");
   std::remove(dom.c_str());
   std::remove(prob.c_str());

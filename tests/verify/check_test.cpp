@@ -321,7 +321,7 @@ std::string corrupt(json& plan, const crp::Instance& inst, std::mt19937_64& rng)
 
 }  // namespace
 
-TEST_CASE("property: registry plans on random instances are valid; single corruptions are rejected") {
+TEST_CASE("property: registry plans on random instances are valid and single corruptions are rejected") {
   const crp::SolverInfo* solver = crp::find_solver("greedy");
   if (!solver) solver = &crp::solver_registry().front();
   crp::SolverChoice choice;
