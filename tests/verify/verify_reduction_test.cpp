@@ -148,3 +148,22 @@ TEST_CASE("crp verify reduction on the command line: exit codes, report, counter
   CHECK(run(bin + " verify reduction " + dir + "/missing.cnf > /dev/null 2>&1") == 3);
   CHECK(run(bin + " verify reduction --exits 4 " + dir + "/unused.cnf > /dev/null 2>&1") == 2);
 }
+
+TEST_CASE("verify reduction: the backward and lemma1 counterexamples of the raw reading") {
+  vr::Options opt;
+  opt.params.construction = crp::reduction::Construction::paper;
+  // SAT, but G1 has no lime, so it goes free before the cap and decodes x1 = true.
+  const auto back = vr::check_formula(crp::mpsat::parse("p cnf 2 2\n-1 0\n2 0\n"), opt);
+  REQUIRE(back.outcome == vr::Outcome::fail);
+  CHECK(back.claim == "backward");
+  CHECK(back.sat);
+  CHECK(crp::check::check_plan_text(back.instance_json, back.bad_plan_json).valid);
+  // One-sided formula: no positive clause, no trip to L, OPT far below the bound.
+  const auto one = vr::check_formula(crp::mpsat::parse("p cnf 1 1\n-1 0\n"), opt);
+  REQUIRE(one.outcome == vr::Outcome::fail);
+  CHECK(one.claim == "lemma1");
+  CHECK(one.opt < one.bound);
+  // The normalised construction passes both.
+  CHECK(vr::check_formula(crp::mpsat::parse("p cnf 2 2\n-1 0\n2 0\n"), vr::Options{}).outcome == vr::Outcome::pass);
+  CHECK(vr::check_formula(crp::mpsat::parse("p cnf 1 1\n-1 0\n"), vr::Options{}).outcome == vr::Outcome::pass);
+}
