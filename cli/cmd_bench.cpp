@@ -211,7 +211,8 @@ int run_bench(const BenchArgs& a) {
     // The reduction's gadget instances (paper Section 4, Theorem 1: three
     // exits M, L, R) built from random MPSAT formulas (mpsat::generate).
     md << "\nGadget instances of the reduction (`crp::reduction::reduce`, 3 exits, default Params) from "
-          "`mpsat::generate` formulas (vars, clauses; seed = 100 vars + i):\n\n";
+          "`mpsat::generate` formulas (vars, clauses; seed = 100 vars + 10 i + 1, or the next ones while the "
+          "instance has fewer than 10 objects):\n\n";
     md << "| vars | clauses | objects (median) | dp solved | dp time (median) | dp expanded | astar solved "
           "| astar time (median) | astar expanded | expansions dp/astar |\n|---|---|---|---|---|---|---|---|---|---|\n";
     const std::vector<std::pair<int, int>> shapes = {{4, 4}, {6, 8}, {10, 15}, {14, 24}};
@@ -219,11 +220,17 @@ int run_bench(const BenchArgs& a) {
       std::vector<Run> dps, astars;
       std::vector<double> objs, ratios;
       for (int i = 0; i < seeds; ++i) {
+        // Formulas whose pure-literal normalisation leaves almost nothing
+        // (fewer than 10 objects) are skipped: the next seed is taken.
         mpsat::GenSpec g;
         g.vars = vars;
         g.clauses = clauses;
-        g.seed = static_cast<std::uint64_t>(100 * vars + i + 1);
-        const auto red = reduction::reduce(mpsat::generate(g));
+        g.seed = static_cast<std::uint64_t>(100 * vars + 10 * i + 1);
+        reduction::Reduced red = reduction::reduce(mpsat::generate(g));
+        for (int tries = 0; red.instance.objects.size() < 10 && tries < 9; ++tries) {
+          ++g.seed;
+          red = reduction::reduce(mpsat::generate(g));
+        }
         const AbstractProblem prob(red.instance);
         objs.push_back(prob.num_objects());
         ro.seed = g.seed;

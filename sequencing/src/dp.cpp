@@ -176,6 +176,7 @@ Result run_dp(const Problem& p, const ParamValues&, const RunOptions& opt) {
 
   // Stopped while expanding layer k: layer k is complete, so every plan
   // passes through one of its states and min (J + bound) is a lower bound.
+  // The simple bound keeps this pass short, so the time limit is honoured.
   const SetTable& layer = layers[k];
   double lb = kInf, best_f = kInf;
   std::int64_t best_id = -1;
@@ -185,7 +186,7 @@ Result run_dp(const Problem& p, const ParamValues&, const RunOptions& opt) {
     for (int e = 0; e < E; ++e) {
       const double J = cost_of(pay, e);
       if (J == kInf) continue;
-      const double f = J + bounds.lower_bound(layer.record(id), e);
+      const double f = J + bounds.simple(layer.record(id));  // cheap: the layer may be huge
       lb = std::min(lb, f);
       if (f < best_f) {
         best_f = f;
