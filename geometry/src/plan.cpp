@@ -21,6 +21,9 @@ json scene_plan_to_json(const SceneProblem& p, const SolverChoice& choice, const
   json plan = plan_to_json(p, p.scene().name, choice, opt, r);
   plan["instance_format"] = "crp-scene";
   if (!plan.contains("steps")) return plan;
+  const Timing& tm = p.scene().timing;
+  if (tm.given)
+    plan["execution_time_s"] = r.cost / tm.speed + static_cast<double>(r.steps.size()) * (tm.grasp_s + tm.release_s);
   ObjectSet removed(p.num_objects());
   for (std::size_t i = 0; i < r.steps.size(); ++i) {
     const Step& s = r.steps[i];

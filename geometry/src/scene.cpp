@@ -177,7 +177,7 @@ Scene parse_scene(const json& doc, std::string_view source) {
   Reader rd(source);
   rd.object(doc, "");
   rd.only(doc, "", {"format", "version", "name", "workspace", "obstacles", "exits", "exit_travel", "start",
-                    "robot", "gripper", "objects", "planner", "meta"});
+                    "robot", "gripper", "objects", "planner", "timing", "meta"});
   const json& fmt = rd.field(doc, "", "format");
   if (!fmt.is_string() || fmt.get<std::string>() != "crp-scene") rd.fail("format", "expected \"crp-scene\", got " + fmt.dump());
   const json& ver = rd.field(doc, "", "version");
@@ -236,6 +236,17 @@ Scene parse_scene(const json& doc, std::string_view source) {
       if (a < 0 || a > 45) rd.fail("planner.antipodal_tolerance", "must be in [0, 45] degrees");
       s.planner.antipodal_tolerance = a;
     }
+  }
+
+  if (auto it = doc.find("timing"); it != doc.end()) {
+    rd.object(*it, "timing");
+    rd.only(*it, "timing", {"speed", "grasp_s", "release_s"});
+    s.timing.given = true;
+    s.timing.speed = rd.positive(rd.field(*it, "timing", "speed"), "timing.speed");
+    s.timing.grasp_s = rd.number(rd.field(*it, "timing", "grasp_s"), "timing.grasp_s");
+    s.timing.release_s = rd.number(rd.field(*it, "timing", "release_s"), "timing.release_s");
+    if (s.timing.grasp_s < 0) rd.fail("timing.grasp_s", "must be >= 0");
+    if (s.timing.release_s < 0) rd.fail("timing.release_s", "must be >= 0");
   }
 
   s.workspace = rd.polygon(rd.field(doc, "", "workspace"), "workspace");
@@ -441,6 +452,8 @@ json scene_to_json(const Scene& s) {
                       {"grasp_positions", s.planner.grasp_positions},
                       {"base_angles", s.planner.base_angles},
                       {"antipodal_tolerance", s.planner.antipodal_tolerance}};
+  if (s.timing.given)
+    j["timing"] = json{{"speed", s.timing.speed}, {"grasp_s", s.timing.grasp_s}, {"release_s", s.timing.release_s}};
   if (!s.meta.empty()) j["meta"] = s.meta;
   return j;
 }

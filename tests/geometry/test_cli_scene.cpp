@@ -44,6 +44,18 @@ TEST_CASE("crp scene gen, solve and render", "[cli]") {
   CHECK(sum == Approx(p["cost"].get<double>()));
   REQUIRE(run("scene render " + scene + " " + plan + " -o " + png) == 0);
   CHECK(std::filesystem::file_size(png) > 1000);
+  CHECK_FALSE(p.contains("execution_time_s"));
+  // With a timing model the plan also estimates execution time.
+  auto sj = load(scene);
+  sj["timing"] = {{"speed", 250}, {"grasp_s", 6}, {"release_s", 4}};
+  const std::string timed = tmp("srn6-timed.json"), tplan = tmp("srn6-timed.plan.json");
+  {
+    std::ofstream out(timed);
+    out << sj.dump();
+  }
+  REQUIRE(run("scene solve " + timed + " --solver greedy -o " + tplan) == 0);
+  auto q = load(tplan);
+  CHECK(q["execution_time_s"].get<double>() == Approx(q["cost"].get<double>() / 250 + 6 * 10));
 }
 
 TEST_CASE("crp scene rejects bad scenes with exit code 3 and bad usage with 2", "[cli]") {

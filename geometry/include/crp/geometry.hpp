@@ -56,6 +56,16 @@ struct Gripper {
   double reach = 48.0;        // distance from the base centre to the grasp centre
 };
 
+// Optional execution-time model (paper Section 6.1: a 2.1x distance ratio
+// became 1.4x in execution time because grasping takes the same time for
+// every plan): time = distance / speed + objects x (grasp_s + release_s).
+struct Timing {
+  bool given = false;
+  double speed = 1.0;      // base speed, distance units per second
+  double grasp_s = 0.0;    // seconds per grasp
+  double release_s = 0.0;  // seconds per release (outside the exit)
+};
+
 struct PlannerSettings {
   int disc_sides = 16;                        // sides of the polygon circumscribing the robot disc
   int grasp_positions = 3;                    // grasp samples per object edge
@@ -76,6 +86,7 @@ struct Scene {
   Robot robot;
   Gripper gripper;
   PlannerSettings planner;
+  Timing timing;
   nlohmann::json meta = nlohmann::json::object();
 };
 
