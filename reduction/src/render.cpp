@@ -87,9 +87,15 @@ void draw(cairo_t* cr, const Reduced& r, double width, double height) {
     int& mh = emb.positive[j] ? max_h_pos : max_h_neg;
     mh = std::max(mh, emb.height[j]);
   }
+  // Clauses of equal height on one side alternate between two columns, so
+  // that neighbours sharing a variable (Fig. 4's c4 and c5) stay apart.
+  std::vector<int> column(m, 0);
+  for (int j = 0; j < m; ++j)
+    for (int k = 0; k < j; ++k)
+      if (emb.positive[k] == emb.positive[j] && emb.height[k] == emb.height[j]) column[j] = 1 - column[k];
   auto clause_x = [&](int j) {
     const int maxh = emb.positive[j] ? max_h_pos : max_h_neg;
-    const double x = xl + 24 + (maxh - emb.height[j]) * 30.0;
+    const double x = xl + 24 + (maxh - emb.height[j]) * 36.0 + column[j] * 16.0;
     return emb.positive[j] ? x : mirror(x);
   };
 
