@@ -176,17 +176,23 @@ Result run_dp(const Problem& p, const ParamValues&, const RunOptions& opt) {
 
   // Stopped while expanding layer k: layer k is complete, so every plan
   // passes through one of its states and min (J + bound) is a lower bound.
-  // The simple bound keeps this pass short, so the time limit is honoured.
+  // The full bound (never below the simple one) is evaluated only where it
+  // could still lower the minimum and, under a time limit, only while less
+  // than 5% extra time has been used; elsewhere the simple bound stands in.
   const SetTable& layer = layers[k];
+  const double limit = opt.limits.time_limit_s;
   double lb = kInf, best_f = kInf;
   std::int64_t best_id = -1;
   int best_e = -1;
+  bool full = true;
   for (std::uint64_t id = 0; id < layer.size(); ++id) {
+    if (full && limit != kInf && (id & 1023) == 0 && budget.elapsed() > 1.05 * limit) full = false;
     const std::uint64_t* pay = layer.payload(id);
+    const double h0 = bounds.simple(layer.record(id));
     for (int e = 0; e < E; ++e) {
       const double J = cost_of(pay, e);
-      if (J == kInf) continue;
-      const double f = J + bounds.simple(layer.record(id));  // cheap: the layer may be huge
+      if (J == kInf || J + h0 >= lb) continue;
+      const double f = full ? J + bounds.lower_bound(layer.record(id), e) : J + h0;
       lb = std::min(lb, f);
       if (f < best_f) {
         best_f = f;
