@@ -9,6 +9,9 @@
 #include <crp/check.hpp>
 #include <crp/error.hpp>
 #include <crp/sequencing.hpp>
+#ifdef CRP_HAVE_GEOMETRY
+#include <crp/geometry.hpp>
+#endif
 
 #include <charconv>
 #include <cmath>
@@ -91,6 +94,17 @@ std::uint64_t parse_count(const std::string& text, const char* option) {
   return v;
 }
 
+// The "format" field of a JSON file, or "" when the file is unreadable or not
+// JSON (the real reader then reports the error with its path).
+[[maybe_unused]] std::string declared_format(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  nlohmann::json doc = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!doc.is_object()) return "";
+  auto it = doc.find("format");
+  return it != doc.end() && it->is_string() ? it->get<std::string>() : "";
+}
+
 int run_solve(const SolveArgs& a, CLI::App* sub) {
   SolverChoice choice = parse_solver_spec(a.solver);  // UsageError first: nothing read yet
   RunOptions opt;
@@ -104,10 +118,22 @@ int run_solve(const SolveArgs& a, CLI::App* sub) {
     opt.limits.max_states = parse_count(a.max_states, "--max-states");
     if (opt.limits.max_states == 0) throw UsageError("--max-states must be at least 1");
   }
-  Instance inst = read_instance(a.file);
-  AbstractProblem problem(inst);
-  Result r = solve(problem, choice, opt);
-  nlohmann::json plan = plan_to_json(problem, inst.name, choice, opt, r);
+  Result r;
+  nlohmann::json plan;
+#ifdef CRP_HAVE_GEOMETRY
+  if (declared_format(a.file) == "crp-scene") {  // a geometric scene: same solvers, scene cost oracle
+    geo::Scene scene = geo::read_scene(a.file);
+    geo::SceneProblem problem(scene);
+    r = solve(problem, choice, opt);
+    plan = geo::scene_plan_to_json(problem, choice, opt, r);
+  } else
+#endif
+  {
+    Instance inst = read_instance(a.file);
+    AbstractProblem problem(inst);
+    r = solve(problem, choice, opt);
+    plan = plan_to_json(problem, inst.name, choice, opt, r);
+  }
   const std::string text = plan.dump(2) + "\n";
   if (a.out.empty() || a.out == "-") std::cout << text << std::flush;
   else write_atomically({{a.out, text}});
@@ -171,8 +197,8 @@ CLI::App* find_or_add(CLI::App& root, const std::string& name, const std::string
 Registrar reg([](CLI::App& root, int* exit_code) {
   {
     auto a = std::make_shared<SolveArgs>();
-    CLI::App* sub = root.add_subcommand("solve", "solve a crp-abstract instance and write a crp-plan");
-    sub->add_option("FILE", a->file, "crp-abstract instance (JSON)")->required();
+    CLI::App* sub = root.add_subcommand("solve", "solve a crp-abstract instance (or a crp-scene) and write a crp-plan");
+    sub->add_option("FILE", a->file, "crp-abstract instance or crp-scene (JSON)")->required();
     sub->add_option("--solver", a->solver, "NAME[:key=value,...] (see `crp solvers`)")->capture_default_str();
     sub->add_option("--time-limit", a->time_limit, "wall-clock limit in seconds");
     sub->add_option("--seed", a->seed, "random seed (stored in the plan)")->capture_default_str();

@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
 
@@ -29,7 +30,9 @@ std::string slurp(const std::string& path) {
 Run crp_run(const std::string& args) {
   const std::string dir = std::string(CRP_TEST_TMP) + "/mpsat_cli";
   std::filesystem::create_directories(dir);
-  const std::string out = dir + "/out.txt", err = dir + "/err.txt";
+  // Per-process capture files: ctest runs test cases in parallel processes.
+  const std::string pid = std::to_string(::getpid());
+  const std::string out = dir + "/out-" + pid + ".txt", err = dir + "/err-" + pid + ".txt";
   const std::string cmd = std::string("\"") + CRP_BIN + "\" " + args + " >\"" + out + "\" 2>\"" + err + "\"";
   const int st = std::system(cmd.c_str());
   REQUIRE(WIFEXITED(st));
