@@ -82,7 +82,7 @@ void draw(cairo_t* cr, const Formula& f, const Embedding& e, const Layout& L) {
   cairo_set_font_size(cr, 11);
   for (std::size_t c = 0; c < f.clauses.size(); ++c) {
     double a = lo_x[c], b = hi_x[c];
-    if (b - a < 1) {  // unit clause: a short stub, narrower than a leg slot
+    if (b - a < 1) {  // unit clause: a short tick, narrower than a leg slot
       a -= L.legsp * 0.3;
       b += L.legsp * 0.3;
     }
