@@ -11,20 +11,19 @@
 
 #include <catch2/catch.hpp>
 
+#include "solve_helpers.hpp"
+
 #include <cmath>
 
 namespace {
 
+using crp_test::run;
+using crp_test::close;
+
 using crp::Instance;
 using crp::Option;
 
-crp::Result run(const crp::Problem& p, const std::string& spec, crp::Limits lim = {}) {
-  crp::RunOptions opt;
-  opt.limits = lim;
-  return crp::solve(p, crp::parse_solver_spec(spec), opt);
-}
 
-bool close(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
 
 Instance make(int n, std::vector<std::string> exits, std::vector<std::vector<double>> travel) {
   Instance in;

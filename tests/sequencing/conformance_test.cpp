@@ -11,12 +11,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "solve_helpers.hpp"
+
 #include <cmath>
 #include <sstream>
 
 namespace {
 
-bool close(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
+using crp_test::close;
+
 
 crp::RandomSpec spec_for(std::uint64_t seed) {
   crp::RandomSpec s;

@@ -8,18 +8,17 @@
 
 #include <catch2/catch.hpp>
 
+#include "solve_helpers.hpp"
+
 #include <cmath>
 
 namespace {
 
+using crp_test::run;
+
 using crp::Instance;
 using crp::Option;
 
-crp::Result run(const crp::Problem& p, const std::string& spec, crp::Limits lim = {}) {
-  crp::RunOptions opt;
-  opt.limits = lim;
-  return crp::solve(p, crp::parse_solver_spec(spec), opt);
-}
 
 Instance make(int n, int exits) {
   Instance in;
