@@ -147,8 +147,14 @@ int run_render(const std::string& file, const std::string& plan_file, const std:
   return kExitOk;
 }
 
+}  // namespace
+
+void add_scene_bench(CLI::App* scene, int* exit_code);  // cmd_scene_bench.cpp
+
+namespace {
+
 Registrar reg([](CLI::App& root, int* exit_code) {
-  CLI::App* scene = root.add_subcommand("scene", "geometric scenes (crp-scene v1): solve, gen, import, info, render");
+  CLI::App* scene = root.add_subcommand("scene", "geometric scenes (crp-scene v1): solve, gen, import, info, render, bench");
   scene->require_subcommand(1);
   {
     auto a = std::make_shared<SolveArgs>();
@@ -223,6 +229,7 @@ Registrar reg([](CLI::App& root, int* exit_code) {
     sub->add_option("--pixels", a->pixels, "image size")->capture_default_str();
     sub->callback([a, exit_code] { *exit_code = run_render(a->file, a->plan, a->out, a->frames, a->pixels); });
   }
+  add_scene_bench(scene, exit_code);
 });
 
 }  // namespace
