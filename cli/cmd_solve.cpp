@@ -7,6 +7,7 @@
 #include "command.hpp"
 
 #include <crp/check.hpp>
+#include <crp/scene_check.hpp>
 #include <crp/error.hpp>
 #include <crp/sequencing.hpp>
 #ifdef CRP_HAVE_GEOMETRY
@@ -148,7 +149,46 @@ int run_solve(const SolveArgs& a, CLI::App* sub) {
 
 // ---------------------------------------------------------------- check ---
 
-int run_check(const std::string& instance, const std::string& plan) {
+struct CheckArgs {
+  std::string instance, plan;
+  double tolerance = 0.05;          // scene checks only
+  std::string rrt_iterations = "3000";
+  std::string seed = "1";
+  bool footprint = false;
+  std::string report;
+};
+
+// `crp check scene.json plan.json`: the independent scene replay checker
+// (verify/, crp_scene_check: own geometry plus OMPL RRT*), see docs/replay-checker.md.
+int run_scene_check(const CheckArgs& a) {
+  if (!std::isfinite(a.tolerance) || a.tolerance < 0)
+    throw UsageError("--tolerance must be a finite number >= 0, got " + shortest(a.tolerance));
+  scene_check::Options opt;
+  opt.tolerance = a.tolerance;
+  std::uint64_t it = parse_count(a.rrt_iterations, "--rrt-iterations");
+  if (it < 1 || it > 100000000) throw UsageError("--rrt-iterations must be in [1, 100000000], got " + a.rrt_iterations);
+  opt.rrt_iterations = static_cast<unsigned>(it);
+  std::uint64_t seed = parse_count(a.seed, "--seed");
+  if (seed < 1 || seed > 4294967295ull) throw UsageError("--seed must be in [1, 4294967295] for the scene checker (OMPL seed), got " + a.seed);
+  opt.seed = static_cast<std::uint32_t>(seed);
+  opt.footprint = a.footprint;
+  scene_check::Report r = scene_check::check_files(a.instance, a.plan, opt);
+  if (!r.readable) throw InputError(r.message);
+  if (!a.report.empty()) write_atomically({{a.report, scene_check::report_json(r)}});
+  std::cout << scene_check::report_table(r) << std::flush;
+  if (!r.ok) {
+    std::cout << "invalid: " << r.message << "\n";
+    return kExitInvalid;
+  }
+  return kExitOk;
+}
+
+int run_check(const CheckArgs& a, CLI::App* sub) {
+  if (declared_format(a.instance) == "crp-scene") return run_scene_check(a);
+  for (const char* o : {"--tolerance", "--rrt-iterations", "--seed", "--footprint", "--report"})
+    if (sub->count(o)) throw UsageError(std::string(o) + " applies to crp-scene instances only");
+  const std::string& instance = a.instance;
+  const std::string& plan = a.plan;
   check::Verdict v = check::check_plan_files(instance, plan);
   if (!v.readable) throw InputError(v.message);
   if (!v.valid) {
@@ -207,11 +247,17 @@ Registrar reg([](CLI::App& root, int* exit_code) {
     sub->callback([a, sub, exit_code] { *exit_code = run_solve(*a, sub); });
   }
   {
-    auto files = std::make_shared<std::pair<std::string, std::string>>();
+    auto a = std::make_shared<CheckArgs>();
     CLI::App* sub = root.add_subcommand("check", "replay a crp-plan against its instance (independent checker)");
-    sub->add_option("INSTANCE", files->first, "crp-abstract instance (JSON)")->required();
-    sub->add_option("PLAN", files->second, "crp-plan (JSON)")->required();
-    sub->callback([files, exit_code] { *exit_code = run_check(files->first, files->second); });
+    sub->add_option("INSTANCE", a->instance, "crp-abstract instance or crp-scene (JSON)")->required();
+    sub->add_option("PLAN", a->plan, "crp-plan (JSON)")->required();
+    sub->add_option("--tolerance", a->tolerance, "scene: fail when RRT* is longer than a step's claim by more (relative)")
+        ->capture_default_str();
+    sub->add_option("--rrt-iterations", a->rrt_iterations, "scene: counted RRT* iterations per leg")->capture_default_str();
+    sub->add_option("--seed", a->seed, "scene: OMPL seed (stored in the report)")->capture_default_str();
+    sub->add_flag("--footprint", a->footprint, "scene: also plan the rectangular robot.footprint in SE(2)");
+    sub->add_option("--report", a->report, "scene: write the JSON report (every step, seed, options) here");
+    sub->callback([a, sub, exit_code] { *exit_code = run_check(*a, sub); });
   }
   {
     CLI::App* sub = root.add_subcommand("solvers", "list every solver with its parameters");

@@ -24,3 +24,13 @@ if(CRP_VERIFY_SOURCES)
   target_link_libraries(crp_verify PUBLIC crp_common PRIVATE crp_reduction crp_sequencing crp_mpsat
     crp_sat crp_check nlohmann_json::nlohmann_json)
 endif()
+
+# crp_scene_check - `crp check scene.json plan.json`: replays scene plans with
+# its own plain-double geometry and re-plans every leg with OMPL RRT*. It must
+# not link crp_geometry, crp_sequencing or CGAL (independent verification).
+find_package(ompl REQUIRED)
+add_library(crp_scene_check STATIC ${V}/src/scene_check.cpp ${V}/src/scene_rrt.cpp ${V}/src/scene_geom.cpp
+  ${V}/src/scene_read.cpp)
+target_include_directories(crp_scene_check PUBLIC ${V}/include)
+target_include_directories(crp_scene_check SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(crp_scene_check PUBLIC crp_common PRIVATE nlohmann_json::nlohmann_json ${OMPL_LIBRARIES})

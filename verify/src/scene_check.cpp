@@ -1,0 +1,502 @@
+// The scene replay checker (issue 5, "Replay checker"; paper Section 3.2):
+// replays a crp-plan of a crp-scene from the two file texts, checks each
+// step's grasp, base pose, claimed paths and costs with its own geometry
+// (scene_geom, scene_read), then re-plans both legs with OMPL RRT*
+// (scene_rrt) and compares. Cost model (shared spec crp-abstract.md): a step
+// costs travel*(robot exit, enter) + length(path_in) + length(path_out), the
+// plan costs the sum of its steps.
+#include <crp/scene_check.hpp>
+
+#include "scene_geom.hpp"
+#include "scene_model.hpp"
+#include "scene_rrt.hpp"
+
+#include <crp/error.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
+namespace crp::scene_check {
+
+using nlohmann::json;
+using namespace gm;
+
+namespace {
+
+constexpr double kCostRel = 1e-6;     // claimed cost vs replayed length
+constexpr double kShorterRel = 1e-6;  // RRT* shorter than the claim by more: not a shortest path
+
+struct Unreadable {
+  std::string msg;
+};
+struct StepFail {
+  std::string msg;
+};
+
+std::string num(double x) {
+  std::ostringstream o;
+  o << std::setprecision(10) << x;
+  return o.str();
+}
+std::string fmt(P p) { return "(" + num(p.x) + ", " + num(p.y) + ")"; }
+
+[[noreturn]] void unreadable(const std::string& path, const std::string& what) {
+  throw Unreadable{"plan: " + path + ": " + what};
+}
+
+P read_point(const json& v, const std::string& path) {
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) unreadable(path, "must be a point [x, y]");
+  P p{v[0].get<double>(), v[1].get<double>()};
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) unreadable(path, "must be finite");
+  return p;
+}
+std::vector<P> read_points(const json& v, const std::string& path, std::size_t min_size) {
+  if (!v.is_array() || v.size() < min_size)
+    unreadable(path, "must be an array of at least " + std::to_string(min_size) + " points");
+  std::vector<P> out;
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(read_point(v[i], path + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+// Unit outward normals of the object's edges that hold point c (within tol).
+std::vector<P> normals_at(const Poly& shape, P c, double tol) {
+  std::vector<P> out;
+  for (std::size_t i = 0, n = shape.size(); i < n; ++i) {
+    P a = shape[i], b = shape[(i + 1) % n];
+    if (dist_point_segment(c, a, b) > tol) continue;
+    P d = b - a;
+    out.push_back((1.0 / norm(d)) * P{d.y, -d.x});
+  }
+  return out;
+}
+
+int exit_id(const SScene& s, const std::string& name) {
+  for (std::size_t i = 0; i < s.exits.size(); ++i)
+    if (s.exits[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::uint32_t leg_seed(std::uint32_t seed, int step, int leg) {
+  // Reproducible per leg: a step re-run alone gets the same RRT* samples.
+  std::uint64_t h = seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(step) * 4 + static_cast<std::uint64_t>(leg) + 1;
+  h ^= h >> 31;
+  h *= 0xBF58476D1CE4E5B9ull;
+  h ^= h >> 29;
+  std::uint32_t r = static_cast<std::uint32_t>(h & 0xFFFFFFFFu);
+  return r == 0 ? 1 : r;
+}
+
+struct StepInput {
+  int k = -1, enter = -1, leave = -1;
+  double cost = 0;
+  P contacts[2];
+  Poly fingers[2];
+  P base;
+  std::vector<P> in, out;
+};
+
+// Grasp and base-pose feasibility in the state `removed` (docs/scene.md,
+// pipeline steps 3 and 4), checked with the true disc radius r.
+void check_grasp(const SScene& s, const std::vector<bool>& removed, const StepInput& st, const World& w, double r) {
+  const SObject& ob = s.objects[st.k];
+  const double tol = 1e-6 * s.scale;
+  for (int f = 0; f < 2; ++f)
+    if (dist_point_boundary(st.contacts[f], ob.shape) > tol)
+      throw StepFail{"grasp contact " + std::to_string(f) + " " + fmt(st.contacts[f]) + " is not on the object's boundary"};
+  const double span = dist(st.contacts[0], st.contacts[1]);
+  if (span > s.max_opening * (1 + 1e-9))
+    throw StepFail{"grasp span " + num(span) + " exceeds gripper.max_opening " + num(s.max_opening)};
+  const double cos_tol = std::cos(s.antipodal_tolerance_deg * std::numbers::pi / 180.0) - 1e-9;
+  bool antipodal = false;
+  for (P n0 : normals_at(ob.shape, st.contacts[0], tol))
+    for (P n1 : normals_at(ob.shape, st.contacts[1], tol)) antipodal = antipodal || dot(n0, n1) <= -cos_tol;
+  if (!antipodal)
+    throw StepFail{"grasp contact normals are not antiparallel within planner.antipodal_tolerance " +
+                   num(s.antipodal_tolerance_deg) + " degrees"};
+  const double farea = s.finger_width * s.finger_depth;
+  for (int f = 0; f < 2; ++f) {
+    const Poly fp = ccw(st.fingers[f]);
+    const std::string nm = "finger " + std::to_string(f);
+    if (std::abs(signed_area(fp) - farea) > 1e-6 * farea)
+      throw StepFail{nm + " has area " + num(signed_area(fp)) + ", not gripper.finger width x depth = " + num(farea)};
+    if (dist_point_boundary(st.contacts[f], fp) > tol) throw StepFail{nm + " does not touch its contact " + fmt(st.contacts[f])};
+    if (!polygon_inside(fp, s.workspace, tol)) throw StepFail{nm + " is not inside the workspace"};
+    const double min_overlap = 1e-7 * farea;
+    if (overlap_area(fp, ob.shape) > min_overlap) throw StepFail{nm + " overlaps the grasped object '" + ob.name + "'"};
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+      if (overlap_area(fp, s.obstacles[i]) > min_overlap) throw StepFail{nm + " overlaps obstacles[" + std::to_string(i) + "]"};
+    for (std::size_t j = 0; j < s.objects.size(); ++j) {
+      if (static_cast<int>(j) == st.k || removed[j] || s.objects[j].level < ob.level) continue;
+      if (overlap_area(fp, s.objects[j].shape) > min_overlap)
+        throw StepFail{nm + " overlaps object '" + s.objects[j].name + "' (not removed, level " +
+                       std::to_string(s.objects[j].level) + " >= " + std::to_string(ob.level) + ")"};
+    }
+  }
+  const double oarea = std::abs(signed_area(ob.shape));
+  for (std::size_t j = 0; j < s.objects.size(); ++j) {
+    if (static_cast<int>(j) == st.k || removed[j] || s.objects[j].level <= ob.level) continue;
+    if (overlap_area(s.objects[j].shape, ob.shape) > 1e-7 * oarea)
+      throw StepFail{"object '" + s.objects[j].name + "' (level " + std::to_string(s.objects[j].level) +
+                     ", not removed) lies on top of it"};
+  }
+  const P centre = 0.5 * (st.contacts[0] + st.contacts[1]);
+  const double d = dist(st.base, centre);
+  if (std::abs(d - s.reach) > 1e-6 * s.reach)
+    throw StepFail{"base " + fmt(st.base) + " is at distance " + num(d) + " from the grasp centre, gripper.reach is " + num(s.reach)};
+  if (!in_room(w, st.base)) throw StepFail{"base " + fmt(st.base) + " is outside the workspace"};
+  if (clearance(w, st.base) < r * (1 - kSlack))
+    throw StepFail{"the robot disc (radius " + num(r) + ") at base " + fmt(st.base) + " collides (clearance " +
+                   num(clearance(w, st.base)) + ")"};
+}
+
+void check_polyline(const World& w, const std::vector<P>& path, P from, P to, const char* what, const std::string& from_name,
+                    const std::string& to_name, double r, double tol) {
+  if (dist(path.front(), from) > tol)
+    throw StepFail{std::string(what) + " starts at " + fmt(path.front()) + ", not at " + from_name + " " + fmt(from)};
+  if (dist(path.back(), to) > tol)
+    throw StepFail{std::string(what) + " ends at " + fmt(path.back()) + ", not at " + to_name + " " + fmt(to)};
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    std::string why = disc_segment_problem(w, path[i - 1], path[i], r);
+    if (!why.empty()) throw StepFail{std::string(what) + " segment " + std::to_string(i - 1) + ": " + why};
+  }
+}
+
+StepInput read_step(const SScene& s, const json& js, const std::string& p) {
+  if (!js.is_object()) unreadable(p, "must be an object");
+  auto field = [&](const char* k) -> const json& {
+    auto it = js.find(k);
+    if (it == js.end()) unreadable(p, std::string("missing field '") + k + "'");
+    return *it;
+  };
+  auto text = [&](const char* k) {
+    const json& v = field(k);
+    if (!v.is_string()) unreadable(p + "." + k, "must be a string");
+    return v.get<std::string>();
+  };
+  StepInput st;
+  const std::string obj = text("object");
+  for (std::size_t i = 0; i < s.objects.size(); ++i)
+    if (s.objects[i].name == obj) st.k = static_cast<int>(i);
+  if (st.k < 0) throw StepFail{"unknown object '" + obj + "'"};
+  const std::string en = text("enter"), le = text("leave");
+  st.enter = exit_id(s, en);
+  st.leave = exit_id(s, le);
+  if (st.enter < 0) throw StepFail{"unknown exit '" + en + "'"};
+  if (st.leave < 0) throw StepFail{"unknown exit '" + le + "'"};
+  const json& c = field("cost");
+  if (!c.is_number() || !std::isfinite(c.get<double>())) unreadable(p + ".cost", "must be a finite number");
+  st.cost = c.get<double>();
+  if (auto it = js.find("option"); it != js.end()) {
+    const long long E = static_cast<long long>(s.exits.size());
+    if (!it->is_number_integer() || it->get<long long>() != st.enter * E + st.leave)
+      throw StepFail{"option " + it->dump() + " is not enter x exits + leave = " + std::to_string(st.enter * E + st.leave)};
+  }
+  if (!js.contains("grasp") || !js.contains("base") || !js.contains("path_in") || !js.contains("path_out"))
+    throw StepFail{"step carries no grasp/base/path_in/path_out (not a scene plan step)"};
+  const json& g = js["grasp"];
+  if (!g.is_object() || !g.contains("contacts") || !g.contains("fingers")) unreadable(p + ".grasp", "needs 'contacts' and 'fingers'");
+  auto cs = read_points(g["contacts"], p + ".grasp.contacts", 2);
+  if (cs.size() != 2) unreadable(p + ".grasp.contacts", "must hold exactly 2 points");
+  st.contacts[0] = cs[0], st.contacts[1] = cs[1];
+  if (!g["fingers"].is_array() || g["fingers"].size() != 2) unreadable(p + ".grasp.fingers", "must hold 2 polygons");
+  for (int f = 0; f < 2; ++f) st.fingers[f] = read_points(g["fingers"][f], p + ".grasp.fingers[" + std::to_string(f) + "]", 3);
+  st.base = read_point(js["base"], p + ".base");
+  st.in = read_points(js["path_in"], p + ".path_in", 2);
+  st.out = read_points(js["path_out"], p + ".path_out", 2);
+  return st;
+}
+
+Report run(const std::string& scene_text, const std::string& plan_text, const Options& opt) {
+  Report rep;
+  rep.options = opt;
+  rep.seed = opt.seed;
+  json sdoc, pdoc;
+  try {
+    sdoc = json::parse(scene_text);
+  } catch (const json::parse_error& e) {
+    throw Unreadable{std::string("scene: not valid JSON: ") + e.what()};
+  }
+  try {
+    pdoc = json::parse(plan_text);
+  } catch (const json::parse_error& e) {
+    throw Unreadable{std::string("plan: not valid JSON: ") + e.what()};
+  }
+  SScene s;
+  try {
+    s = read_scene_json(sdoc);
+  } catch (const InputError& e) {
+    throw Unreadable{e.what()};
+  }
+  if (!pdoc.is_object()) unreadable("(document)", "a crp-plan must be a JSON object");
+  if (!pdoc.contains("format") || pdoc["format"] != "crp-plan") unreadable("format", "expected \"crp-plan\"");
+  const std::string status = pdoc.value("status", std::string());
+  if (!pdoc.contains("steps")) {
+    rep.message = "plan has status '" + status +
+                  "' and no steps: the scene checker replays steps and cannot confirm a claim of infeasibility";
+    return rep;
+  }
+  if (!pdoc["steps"].is_array()) unreadable("steps", "must be an array");
+  if (!pdoc.contains("cost") || !pdoc["cost"].is_number()) unreadable("cost", "a plan with steps needs a numeric 'cost'");
+  rep.claimed_total = pdoc["cost"].get<double>();
+
+  const double r = s.disc_radius();
+  const double rp = r / std::cos(std::numbers::pi / s.disc_sides);
+  rep.radius = r;
+  rep.rrt_radius = rp;
+  const double tol = 1e-6 * s.scale;
+  std::vector<bool> removed(s.objects.size(), false);
+  int cur = s.start;
+  double step_sum = 0;
+  auto fail = [&](StepRow& row, const std::string& msg) {
+    row.status = "FAIL";
+    if (row.message.empty()) row.message = msg;
+    if (rep.message.empty()) rep.message = "steps[" + std::to_string(row.index) + "] (object '" + row.object + "'): " + msg;
+  };
+
+  const json& steps = pdoc["steps"];
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const std::string p = "steps[" + std::to_string(i) + "]";
+    StepRow row;
+    row.index = static_cast<int>(i);
+    if (steps[i].is_object() && steps[i].contains("object") && steps[i]["object"].is_string())
+      row.object = steps[i]["object"].get<std::string>();
+    StepInput st;
+    try {
+      st = read_step(s, steps[i], p);
+    } catch (const StepFail& f) {
+      fail(row, f.msg);
+      rep.steps.push_back(row);
+      break;  // the state after an unreadable step is unknown: stop the replay
+    }
+    row.enter = s.exits[st.enter].name;
+    row.leave = s.exits[st.leave].name;
+    row.claimed_cost = st.cost;
+    step_sum += st.cost;
+    row.travel = s.travel[cur][st.enter];
+    row.claimed_paths = st.cost - row.travel;
+    row.replay_length = polyline_length(st.in) + polyline_length(st.out);
+    const World w = make_world(s, removed);  // the carried object stays an obstacle on both legs
+    try {
+      if (removed[st.k]) throw StepFail{"object '" + row.object + "' was already removed"};
+      check_grasp(s, removed, st, w, r);
+      check_polyline(w, st.in, s.exits[st.enter].mid(), st.base, "path_in", "the midpoint of exit '" + row.enter + "'",
+                     "the base", r, tol);
+      check_polyline(w, st.out, st.base, s.exits[st.leave].mid(), "path_out", "the base",
+                     "the midpoint of exit '" + row.leave + "'", r, tol);
+      if (std::abs(row.claimed_paths - row.replay_length) > kCostRel * std::max(1.0, std::abs(st.cost)))
+        throw StepFail{"cost " + num(st.cost) + " is not travel " + num(row.travel) + " + path length " +
+                       num(row.replay_length) + " = " + num(row.travel + row.replay_length)};
+    } catch (const StepFail& f) {
+      fail(row, f.msg);
+    }
+    if (opt.replan && row.status != "FAIL") {
+      const P a = s.exits[st.enter].mid(), b = s.exits[st.leave].mid();
+      // RRT* uses r' so that its free space lies inside the visibility
+      // planner's (grown by the circumscribing polygon); an endpoint closer
+      // than r' to an obstacle forces the radius down to its clearance.
+      const double r_in = std::min({rp, clearance(w, a), clearance(w, st.base)});
+      const double r_out = std::min({rp, clearance(w, st.base), clearance(w, b)});
+      row.rrt_radius = std::min(r_in, r_out);
+      row.radius_reduced = row.rrt_radius < rp * (1 - 1e-12);
+      seed_ompl(leg_seed(opt.seed, row.index, 0));
+      LegResult lin = plan_disc(w, a, st.base, r_in, opt.rrt_iterations);
+      seed_ompl(leg_seed(opt.seed, row.index, 1));
+      LegResult lout = plan_disc(w, st.base, b, r_out, opt.rrt_iterations);
+      row.rrt_iterations = lin.iterations + lout.iterations;
+      if (!lin.found || !lout.found) {
+        fail(row, "RRT* (disc radius " + num(row.rrt_radius) + ") found no " + (lin.found ? "path_out" : "path_in") +
+                      " where the claimed path exists: " + (lin.found ? lout.note : lin.note) +
+                      " (planner failure, or raise --rrt-iterations)");
+      } else {
+        row.rrt_in = lin.length;
+        row.rrt_out = lout.length;
+        row.rrt_cost = lin.length + lout.length;
+        row.diff = row.rrt_cost - row.replay_length;
+        row.rel_diff = row.replay_length > 0 ? row.diff / row.replay_length : 0.0;
+        rep.max_rel_diff = std::max(rep.max_rel_diff, row.rel_diff);
+        rep.rrt_total += row.travel + row.rrt_cost;
+        if (row.rel_diff < -kShorterRel) {
+          std::string m = "RRT* found a shorter path (" + num(row.rrt_cost) + " < " + num(row.replay_length) + ")";
+          if (row.radius_reduced) {
+            row.status = "warn";
+            row.message = m + "; RRT* ran with radius " + num(row.rrt_radius) + " < r' " + num(rp) +
+                          " (an endpoint is that close to an obstacle), so this is not a proof";
+          } else {
+            fail(row, m + ": the claimed path is not a shortest path");
+          }
+        } else if (row.rel_diff > opt.tolerance) {
+          fail(row, "RRT* is longer than the claim by " + num(100 * row.rel_diff) + "% > --tolerance " +
+                        num(100 * opt.tolerance) + "%: either the claimed cost is wrong or RRT* did not converge "
+                        "(raise --rrt-iterations)");
+        } else if (row.radius_reduced) {
+          row.status = "warn";
+          row.message = "RRT* ran with radius " + num(row.rrt_radius) + " < r' " + num(rp) +
+                        " (an endpoint is closer than r' to an obstacle)";
+        }
+      }
+      if (opt.footprint && s.footprint && lin.found && lout.found) {
+        seed_ompl(leg_seed(opt.seed, row.index, 2));
+        LegResult qin = plan_rect(w, a, st.base, s.footprint->x, s.footprint->y, opt.rrt_iterations);
+        seed_ompl(leg_seed(opt.seed, row.index, 3));
+        LegResult qout = plan_rect(w, st.base, b, s.footprint->x, s.footprint->y, opt.rrt_iterations);
+        if (!qin.found || !qout.found) {
+          fail(row, std::string("the SE(2) rectangle planner found no ") + (qin.found ? "path_out" : "path_in") +
+                        " where the disc path exists: " + (qin.found ? qout.note : qin.note) + " (planner failure)");
+        } else {
+          row.rect_cost = qin.length + qout.length;
+          row.rect_rel_diff = row.replay_length > 0 ? (row.rect_cost - row.replay_length) / row.replay_length : 0.0;
+        }
+      }
+    }
+    rep.replay_total += row.travel + row.replay_length;
+    removed[st.k] = true;
+    cur = st.leave;
+    rep.steps.push_back(row);
+  }
+  if (rep.message.empty()) {
+    for (std::size_t k = 0; k < s.objects.size(); ++k)
+      if (!removed[k]) {
+        rep.message = "object '" + s.objects[k].name + "' is never removed";
+        break;
+      }
+  }
+  if (rep.message.empty() && std::abs(step_sum - rep.claimed_total) > kCostRel * std::max(1.0, std::abs(rep.claimed_total)))
+    rep.message = "plan cost " + num(rep.claimed_total) + " is not the sum of its step costs " + num(step_sum);
+  if (rep.message.empty() && std::abs(rep.replay_total - rep.claimed_total) > kCostRel * std::max(1.0, std::abs(rep.claimed_total)))
+    rep.message = "plan cost " + num(rep.claimed_total) + " is not travel + path lengths " + num(rep.replay_total);
+  rep.ok = rep.message.empty();
+  return rep;
+}
+
+}  // namespace
+
+Report check(const std::string& scene_json, const std::string& plan_json, const Options& opt) {
+  auto t0 = std::chrono::steady_clock::now();
+  Report rep;
+  try {
+    rep = run(scene_json, plan_json, opt);
+  } catch (const Unreadable& u) {
+    rep = Report{};
+    rep.options = opt;
+    rep.seed = opt.seed;
+    rep.readable = false;
+    rep.ok = false;
+    rep.message = u.msg;
+  }
+  rep.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+Report check_files(const std::string& scene_path, const std::string& plan_path, const Options& opt) {
+  auto slurp = [](const std::string& path, std::string& out) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    out = ss.str();
+    return true;
+  };
+  std::string a, b;
+  Report rep;
+  rep.options = opt;
+  rep.seed = opt.seed;
+  rep.readable = false;
+  if (!slurp(scene_path, a)) {
+    rep.message = scene_path + ": cannot open file";
+    return rep;
+  }
+  if (!slurp(plan_path, b)) {
+    rep.message = plan_path + ": cannot open file";
+    return rep;
+  }
+  rep = check(a, b, opt);
+  if (!rep.readable) rep.message = (rep.message.rfind("plan:", 0) == 0 ? plan_path : scene_path) + ": " + rep.message;
+  return rep;
+}
+
+std::string report_json(const Report& r) {
+  json j;
+  j["format"] = "crp-scene-check";
+  j["version"] = 1;
+  j["readable"] = r.readable;
+  j["ok"] = r.ok;
+  j["message"] = r.message;
+  j["seed"] = r.seed;
+  j["options"] = {{"tolerance", r.options.tolerance},
+                  {"rrt_iterations", r.options.rrt_iterations},
+                  {"seed", r.options.seed},
+                  {"footprint", r.options.footprint},
+                  {"replan", r.options.replan}};
+  j["radius"] = r.radius;
+  j["rrt_radius"] = r.rrt_radius;
+  j["claimed_total"] = r.claimed_total;
+  j["replay_total"] = r.replay_total;
+  j["rrt_total"] = r.rrt_total;
+  j["max_rel_diff"] = r.max_rel_diff;
+  j["time_s"] = r.time_s;
+  json rows = json::array();
+  for (const auto& s : r.steps) {
+    json x{{"index", s.index},
+           {"object", s.object},
+           {"enter", s.enter},
+           {"leave", s.leave},
+           {"claimed_cost", s.claimed_cost},
+           {"travel", s.travel},
+           {"replay_length", s.replay_length},
+           {"status", s.status},
+           {"message", s.message}};
+    if (s.rrt_cost >= 0) {
+      x["rrt_in"] = s.rrt_in;
+      x["rrt_out"] = s.rrt_out;
+      x["rrt_cost"] = s.rrt_cost;
+      x["diff"] = s.diff;
+      x["rel_diff"] = s.rel_diff;
+      x["rrt_radius"] = s.rrt_radius;
+      x["radius_reduced"] = s.radius_reduced;
+      x["rrt_iterations"] = s.rrt_iterations;
+    }
+    if (s.rect_cost >= 0) {
+      x["rect_cost"] = s.rect_cost;
+      x["rect_rel_diff"] = s.rect_rel_diff;
+    }
+    rows.push_back(x);
+  }
+  j["steps"] = rows;
+  return j.dump(2) + "\n";
+}
+
+std::string report_table(const Report& r) {
+  std::ostringstream o;
+  o << std::fixed;
+  o << "step  object        enter>leave   claimed      replayed     rrt          diff%    " << (r.options.footprint ? "rect%    " : "")
+    << "status\n";
+  for (const auto& s : r.steps) {
+    o << std::setw(4) << s.index << "  " << std::left << std::setw(12) << s.object.substr(0, 12) << "  " << std::setw(12)
+      << (s.enter + ">" + s.leave).substr(0, 12) << std::right << std::setprecision(3) << std::setw(11) << s.claimed_cost
+      << "  " << std::setw(11) << s.replay_length << "  ";
+    if (s.rrt_cost >= 0) o << std::setw(11) << s.rrt_cost << "  " << std::setw(7) << 100 * s.rel_diff << "  ";
+    else o << std::setw(11) << "-" << "  " << std::setw(7) << "-" << "  ";
+    if (r.options.footprint) {
+      if (s.rect_cost >= 0) o << std::setw(7) << 100 * s.rect_rel_diff << "  ";
+      else o << std::setw(7) << "-" << "  ";
+    }
+    o << s.status;
+    if (!s.message.empty()) o << "  " << s.message;
+    o << "\n";
+  }
+  o << std::setprecision(6);
+  o << (r.ok ? "valid" : "invalid") << " cost=" << r.claimed_total << " replayed=" << r.replay_total;
+  if (r.options.replan) o << " rrt=" << r.rrt_total << " max_diff=" << 100 * r.max_rel_diff << "%";
+  o << " r=" << r.radius << " r'=" << r.rrt_radius << " seed=" << r.seed << " rrt_iterations=" << r.options.rrt_iterations
+    << " tolerance=" << r.options.tolerance << " time_s=" << std::setprecision(2) << r.time_s << "\n";
+  if (!r.ok) o << "first failure: " << r.message << "\n";
+  return o.str();
+}
+
+}  // namespace crp::scene_check
