@@ -85,6 +85,7 @@ struct SceneProblem::Impl {
   mutable Graph g;
   mutable std::vector<std::vector<OptionBound>> bnds;  // computed on first use
   mutable bool bnds_ready = false;
+  mutable std::optional<std::vector<std::vector<int>>> inter;  // interactions(), computed on first use
   void compute_bounds() const;
   mutable std::unordered_map<std::string, std::vector<Move>> cache;
   mutable std::size_t cache_bytes = 0;
@@ -391,12 +392,17 @@ const std::vector<OptionBound>& SceneProblem::bounds(int object) const {
 OracleStats SceneProblem::stats() const { return impl_->st; }
 
 std::vector<std::vector<int>> SceneProblem::interactions() const {
-  // Conservative: any object may change any other's paths or grasps.
-  std::vector<std::vector<int>> adj(impl_->n);
-  for (int k = 0; k < impl_->n; ++k)
-    for (int j = 0; j < impl_->n; ++j)
-      if (j != k) adj[k].push_back(j);
-  return adj;
+  // Exact and sound (geometry/src/clusters.cpp): objects interact when they
+  // share an independent group. Checked once through available(), then cached.
+  if (!impl_->inter) {
+    std::vector<std::vector<int>> adj(impl_->n);
+    for (const auto& g : independent_groups(*this).groups)
+      for (int k : g)
+        for (int j : g)
+          if (j != k) adj[k].push_back(j);
+    impl_->inter = std::move(adj);
+  }
+  return *impl_->inter;
 }
 
 void SceneProblem::available(const ObjectSet& removed, std::vector<Move>& out) const {

@@ -180,6 +180,27 @@ class SceneProblem final : public Problem {
   std::unique_ptr<Impl> impl_;
 };
 
+// ------------------------------------------------------- clusters ---
+
+// Independent object groups of a scene (paper Section 5.1, object clustering),
+// found by an exact, sound check (geometry/src/clusters.cpp): every group P is
+// independent of its complement Q, i.e. for every S subset of P the moves of
+// P's objects in state S equal (bitwise) those in state S + Q. By monotonicity
+// each object's moves then depend only on what is removed in its own group.
+struct IndependentGroups {
+  std::vector<std::vector<int>> groups;  // a partition; each sorted, ordered by smallest object
+  std::uint64_t states = 0;        // states S compared (each: two available() queries)
+  std::uint64_t queries = 0;       // available() calls made by the check (culprit searches included)
+  int candidates = 0;              // geometric candidate groups the check started from
+  int merges = 0;                  // groups merged after a failed check
+  bool fallback = false;           // a group outgrew max_group or the state budget: one group of all
+};
+// max_group caps |P| (2^|P| - 1 states per group check); max_states caps the
+// states compared over the whole run. Past either cap the answer is the single
+// group of every object (sound, no clustering). Deterministic.
+IndependentGroups independent_groups(const SceneProblem& p, int max_group = 12,
+                                     std::uint64_t max_states = 16384);
+
 // ------------------------------------------------------ generators ---
 
 struct SceneGenSpec {
