@@ -215,15 +215,16 @@ Registrar reg([](CLI::App& root, int* exit_code) {
     sub->add_option("FILE", *file, "crp-scene (JSON)")->required();
     sub->callback([file, exit_code] { *exit_code = run_info(*file); });
   }
-  {
+  // `crp scene render` and its top-level alias `crp render` (issue 5's spelling).
+  for (CLI::App* parent : {scene, &root}) {
     struct Args {
       std::string file, plan, out, frames;
       int pixels = 900;
     };
     auto a = std::make_shared<Args>();
-    CLI::App* sub = scene->add_subcommand("render", "draw a scene and optionally a plan (PNG or SVG)");
+    CLI::App* sub = parent->add_subcommand("render", "draw a scene and optionally a plan (PNG or SVG)");
     sub->add_option("FILE", a->file, "crp-scene (JSON)")->required();
-    sub->add_option("PLAN", a->plan, "crp-plan from `crp scene solve`");
+    sub->add_option("PLAN", a->plan, "crp-plan from `crp solve` / `crp scene solve`");
     sub->add_option("-o,--output", a->out, "output .png or .svg");
     sub->add_option("--frames", a->frames, "write one PNG per step into this directory");
     sub->add_option("--pixels", a->pixels, "image size")->capture_default_str();

@@ -73,3 +73,28 @@ TEST_CASE("crp scene rejects bad scenes with exit code 3 and bad usage with 2", 
   CHECK_FALSE(std::filesystem::exists(tmp("x.json")));
   CHECK(run("scene solve " + bad + " --solver nosuch") == 2);
 }
+
+TEST_CASE("crp render (top-level alias) draws a shipped scene and its plan; crp scene bench runs", "[cli]") {
+  const std::string scene = std::string(CRP_SOURCE_DIR) + "/instances/data/scene-example.json";
+  const std::string plan = tmp("example.plan.json"), png = tmp("example.png"), svg = tmp("example.svg");
+  std::filesystem::remove(png);
+  std::filesystem::remove(svg);
+  REQUIRE(run("solve " + scene + " --solver astar -o " + plan) == 0);
+  REQUIRE(run("render " + scene + " " + plan + " -o " + png) == 0);
+  std::ifstream in(png, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, 8);
+  CHECK(std::string(sig + 1, 3) == "PNG");
+  REQUIRE(run("render " + scene + " -o " + svg) == 0);
+  CHECK(std::filesystem::file_size(svg) > 500);
+  CHECK(run("render " + scene + " " + scene + " -o " + png) == 3);  // a scene is not a plan
+  CHECK(run("render " + scene) == 2);                                // no output given
+  const std::string md = tmp("bench.md");
+  std::filesystem::remove(md);
+  REQUIRE(run("scene bench --settings SRN CRN --sizes 5 --seeds 1 --probes 2 --time-limit 30 -o " + md) == 0);
+  std::ifstream b(md);
+  std::string text((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>());
+  CHECK(text.find("| SRN | 5 | 1/1 |") != std::string::npos);
+  CHECK(text.find("| CRN | 5 | 1/1 |") != std::string::npos);
+  CHECK(run("scene bench --exact greedy --sizes 5 --seeds 1") == 2);  // greedy is not exact
+}
