@@ -1,0 +1,482 @@
+// Tests of the scene replay checker (verify/src/scene_*.cpp; issue 5,
+// "Replay checker"; docs/replay-checker.md): its own scene reading agrees
+// with geometry's, the exact motion checks reject what discrete stepping
+// would miss, RRT* converges around one square obstacle to the analytic
+// length, every kind of corrupted scene plan is rejected with the right
+// message, visibility cost <= RRT* cost on generated scenes, and the SE(2)
+// rectangle passes a gap the circumscribing disc cannot.
+#include <crp/scene_check.hpp>
+
+#include "../../verify/src/scene_geom.hpp"
+#include "../../verify/src/scene_model.hpp"
+#include "../../verify/src/scene_rrt.hpp"
+
+#ifdef CRP_HAVE_GEOMETRY
+#include <crp/geometry.hpp>
+#endif
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using nlohmann::json;
+namespace sc = crp::scene_check;
+using sc::gm::P;
+
+namespace {
+
+json room(double side = 1000) {
+  return {{"format", "crp-scene"},
+          {"version", 1},
+          {"name", "room"},
+          {"workspace", {{0, 0}, {side, 0}, {side, side}, {0, side}}},
+          {"exits", {{{"name", "S"}, {"from", {side / 2 - 100, 0}}, {"to", {side / 2 + 100, 0}}}}},
+          {"start", "S"},
+          {"robot", {{"radius", 30}}},
+          {"gripper", {{"max_opening", 40}, {"finger", {{"width", 26}, {"depth", 14}}}, {"reach", 48}}},
+          {"objects", json::array()}};
+}
+
+json rect(const std::string& name, double cx, double cy, double l, double w, double angle) {
+  return {{"name", name}, {"rectangle", {{"center", {cx, cy}}, {"size", {l, w}}, {"angle", angle}}}};
+}
+
+json square_obstacle(double x0, double y0, double x1, double y1) {
+  return {{"polygon", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
+}
+
+}  // namespace
+
+TEST_CASE("scene_check primitives: distances, containment, overlap, hull", "[scene_check]") {
+  using namespace sc::gm;
+  Poly sq{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  CHECK(point_in_polygon({5, 5}, sq));
+  CHECK_FALSE(point_in_polygon({15, 5}, sq));
+  CHECK(dist_point_segment({5, 3}, {0, 0}, {10, 0}) == Approx(3));
+  CHECK(dist_segment_segment({0, 0}, {10, 10}, {0, 10}, {10, 0}) == 0.0);           // crossing
+  CHECK(dist_segment_segment({0, 0}, {10, 0}, {0, 4}, {10, 4}) == Approx(4));       // parallel
+  CHECK(dist_segment_polygon({-5, 5}, {-1, 5}, sq) == Approx(1));
+  CHECK(dist_segment_polygon({2, 2}, {3, 3}, sq) == 0.0);                             // inside
+  Poly touching{{10, 0}, {20, 0}, {20, 10}, {10, 10}};
+  CHECK(overlap_area(sq, touching) == Approx(0).margin(1e-12));
+  Poly shifted{{5, 5}, {15, 5}, {15, 15}, {5, 15}};
+  CHECK(overlap_area(sq, shifted) == Approx(25));
+  // Non-convex: an L of area 3 against a unit square in its notch (no overlap) and on its foot.
+  Poly L{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+  CHECK(overlap_area(L, Poly{{1, 1}, {2, 1}, {2, 2}, {1, 2}}) == Approx(0).margin(1e-12));
+  CHECK(overlap_area(L, Poly{{0, 0}, {2, 0}, {2, 1}, {0, 1}}) == Approx(2));
+  CHECK(overlap_area(L, L) == Approx(3));
+  CHECK(polygon_inside(Poly{{1, 1}, {2, 1}, {2, 2}}, sq, 1e-9));
+  CHECK_FALSE(polygon_inside(shifted, sq, 1e-9));
+  Poly h = convex_hull({{0, 0}, {4, 0}, {2, 1}, {4, 4}, {0, 4}, {2, 2}});
+  CHECK(h.size() == 4);
+  CHECK(signed_area(h) == Approx(16));
+}
+
+TEST_CASE("scene_check reads rectangles, Tetris pieces and exit travel as geometry does", "[scene_check]") {
+#ifndef CRP_HAVE_GEOMETRY
+  WARN("geometry module absent: skipped");
+  return;
+#else
+  json j = room();
+  j["exits"].push_back({{"name", "W"}, {"from", {0, 600}}, {"to", {0, 760}}});
+  j["exits"].push_back({{"name", "E"}, {"from", {1000, 100}}, {"to", {1000, 300}}});
+  j["objects"].push_back(rect("r0", 500, 300, 145, 30, 0));
+  j["objects"].push_back(rect("r1", 300, 500, 120, 30, 33));
+  const char* kinds[] = {"I", "O", "T", "S", "Z", "L", "J"};
+  for (int i = 0; i < 7; ++i)
+    j["objects"].push_back({{"name", std::string("p") + kinds[i]},
+                            {"piece", {{"kind", kinds[i]}, {"cell", 25}, {"center", {120.0 + 120 * i, 800}}, {"angle", 17.0 * i}}}});
+  j["objects"].push_back({{"name", "poly"}, {"polygon", {{700, 500}, {640, 520}, {660, 480}}}});  // clockwise on purpose
+  const crp::geo::Scene g = crp::geo::parse_scene(j);
+  const sc::SScene s = sc::read_scene_json(j);
+  REQUIRE(s.objects.size() == g.objects.size());
+  for (std::size_t k = 0; k < s.objects.size(); ++k) {
+    INFO("object " << s.objects[k].name);
+    sc::gm::Poly theirs;
+    for (auto p : g.objects[k].shape) theirs.push_back({p.x, p.y});
+    const double a = sc::gm::signed_area(s.objects[k].shape);
+    CHECK(a > 0);  // counter-clockwise
+    CHECK(a == Approx(sc::gm::signed_area(theirs)).epsilon(1e-12));
+    CHECK(s.objects[k].shape.size() == theirs.size());
+    // The same set: the overlap is the whole area.
+    CHECK(sc::gm::overlap_area(s.objects[k].shape, theirs) == Approx(a).epsilon(1e-9));
+  }
+  auto theirs = crp::geo::boundary_travel(g.workspace, g.exits);
+  for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t b = 0; b < 3; ++b) CHECK(s.travel[a][b] == Approx(theirs[a][b]).epsilon(1e-12));
+  CHECK(s.travel[0][1] == Approx(1180));  // docs/scene.md: S (500, 0) to W (0, 680)
+  CHECK(s.walls.size() == 4 + 3);         // three edges split once by an opening
+#endif
+}
+
+TEST_CASE("scene_check exit travel: a given matrix is closed under shortest paths", "[scene_check]") {
+  json j = room();
+  j["exits"].push_back({{"name", "N"}, {"from", {400, 1000}}, {"to", {600, 1000}}});
+  j["exits"].push_back({{"name", "W"}, {"from", {0, 400}}, {"to", {0, 600}}});
+  j["exit_travel"] = {{0, 100, 10}, {100, 0, 20}, {10, 20, 0}};
+  sc::SScene s = sc::read_scene_json(j);
+  CHECK(s.travel[0][1] == 30);  // S -> W -> N
+  CHECK(s.travel[1][0] == 30);
+  CHECK(s.travel[0][2] == 10);
+}
+
+TEST_CASE("scene_check motion checks reject a thin obstacle between two valid states", "[scene_check]") {
+  json j = room();
+  j["obstacles"] = {square_obstacle(499.995, 300, 500.005, 700)};  // 0.01 thick
+  const sc::SScene s = sc::read_scene_json(j);
+  const sc::World w = sc::make_world(s, {});
+  const P a{400, 500}, b{600, 500};
+  const double r = 1.0;
+  REQUIRE(sc::disc_ok(w, a, r));
+  REQUIRE(sc::disc_ok(w, b, r));
+  // OMPL's DiscreteMotionValidator checks states every 1% of the space's
+  // extent (here the room's diagonal, 14.1): every one of them is valid...
+  const double step = 0.01 * std::hypot(1000, 1000);
+  const int n = static_cast<int>(std::ceil(sc::gm::dist(a, b) / step));
+  for (int i = 0; i <= n; ++i) CHECK(sc::disc_ok(w, a + (double(i) / n) * (b - a), r));
+  // ... but the exact segment test rejects the motion, and names the blocker.
+  CHECK_FALSE(sc::disc_segment_ok(w, a, b, r));
+  CHECK(sc::disc_segment_problem(w, a, b, r).find("obstacles[0]") != std::string::npos);
+  CHECK(sc::disc_segment_ok(w, a, {480, 800}, r));
+
+  // The rectangle: a pure quarter turn in place is one discrete step for
+  // OMPL (rotation weighs 0.5 in SE(2)), so only its two ends would be
+  // checked. A thin pole is swept by a corner half-way through the turn.
+  json k = room();
+  k["obstacles"] = {square_obstacle(506.6, 532.0, 507.1, 532.5)};
+  const sc::SScene s2 = sc::read_scene_json(k);
+  const sc::World w2 = sc::make_world(s2, {});
+  const P c{500, 500};
+  REQUIRE(sc::rect_ok(w2, c, 0.0, 58, 38));
+  REQUIRE(sc::rect_ok(w2, c, std::numbers::pi / 2, 58, 38));
+  CHECK_FALSE(sc::rect_ok(w2, c, std::numbers::pi / 4, 58, 38));
+  CHECK_FALSE(sc::rect_motion_ok(w2, c, 0.0, c, std::numbers::pi / 2, 58, 38));
+  // A smaller turn the other way (the pole never swept) is accepted.
+  CHECK(sc::rect_motion_ok(w2, c, 0.0, c, -std::numbers::pi / 8, 58, 38));
+  // The swept hull of a turn contains every intermediate placement.
+  sc::gm::Poly hull = sc::swept_hull({100, 100}, 0.1, {130, 90}, 0.1 + std::numbers::pi / 8, 58, 38);
+  for (int i = 0; i <= 20; ++i) {
+    double t = i / 20.0;
+    for (P q : sc::rect_at({100 + 30 * t, 100 - 10 * t}, 0.1 + t * std::numbers::pi / 8, 58, 38))
+      CHECK((sc::gm::point_in_polygon(q, hull) || sc::gm::dist_point_boundary(q, hull) < 1e-9));
+  }
+}
+
+TEST_CASE("scene_check RRT* around one square obstacle converges to the analytic length", "[scene_check]") {
+  // Disc of radius 30 from (500, 100) to (500, 900) around the square
+  // [400, 600]^2: tangent, arc round the corner, 200 along the side, arc, tangent.
+  json j = room();
+  j["obstacles"] = {square_obstacle(400, 400, 600, 600)};
+  const sc::SScene s = sc::read_scene_json(j);
+  const sc::World w = sc::make_world(s, {});
+  const double rho = 30;
+  const double d = std::hypot(100, 300);
+  const double theta = std::atan2(300, -100) + std::asin(rho / d) - std::numbers::pi / 2;
+  const double analytic = 2 * (std::sqrt(d * d - rho * rho) + rho * theta) + 200;
+  sc::seed_ompl(7);
+  sc::LegResult r = sc::plan_disc(w, {500, 100}, {500, 900}, rho, 3000);  // budget: 3000 iterations
+  REQUIRE(r.found);
+  INFO("analytic " << analytic << " rrt " << r.length);
+  CHECK(r.length >= analytic * (1 - 1e-9));  // exact validator: nothing shorter than the optimum
+  CHECK(r.length <= analytic * 1.02);
+  CHECK(r.length == Approx(sc::polyline_length(r.path)));
+  for (std::size_t i = 1; i < r.path.size(); ++i) CHECK(sc::disc_segment_ok(w, r.path[i - 1], r.path[i], rho));
+  // Same seed, same answer (every OMPL object is created after the seeding).
+  sc::seed_ompl(7);
+  sc::LegResult again = sc::plan_disc(w, {500, 100}, {500, 900}, rho, 3000);
+  CHECK(again.length == r.length);
+  // The straight line, when free, is returned directly.
+  sc::LegResult straight = sc::plan_disc(w, {100, 100}, {100, 900}, rho, 3000);
+  CHECK(straight.length == Approx(800));
+}
+
+TEST_CASE("scene_check SE(2): the rectangle passes a gap the circumscribing disc cannot", "[scene_check]") {
+  // Wall across the room at y in [290, 310] with a 50 wide gap; footprint
+  // 58 x 38: narrower than the gap, its circumscribing disc (diameter 69.4) is not.
+  json j = room(600);
+  j["robot"]["footprint"] = {{"length", 58}, {"width", 38}};
+  j["obstacles"] = {square_obstacle(0, 290, 275, 310), square_obstacle(325, 290, 600, 310)};
+  const sc::SScene s = sc::read_scene_json(j);
+  const sc::World w = sc::make_world(s, {});
+  const double r = s.disc_radius();
+  CHECK(r == Approx(0.5 * std::hypot(58, 38)));
+  sc::seed_ompl(3);
+  sc::LegResult disc = sc::plan_disc(w, {300, 100}, {300, 500}, r, 2000);
+  CHECK_FALSE(disc.found);
+  sc::seed_ompl(3);
+  sc::LegResult box = sc::plan_rect(w, {300, 100}, {300, 500}, 58, 38, 4000);  // budget: 4000 iterations
+  REQUIRE(box.found);
+  CHECK(box.length >= 400 * (1 - 1e-9));
+  CHECK(box.length <= 400 * 1.10);
+  REQUIRE(box.angles.size() == box.path.size());
+  for (std::size_t i = 1; i < box.path.size(); ++i)
+    CHECK(sc::rect_motion_ok(w, box.path[i - 1], box.angles[i - 1], box.path[i], box.angles[i], 58, 38));
+}
+
+#ifdef CRP_HAVE_GEOMETRY
+namespace {
+
+// A scene solved by the geometry pipeline (astar) and written as a scene plan.
+json solve_scene(const json& scene) {
+  crp::geo::Scene g = crp::geo::parse_scene(scene);
+  crp::geo::SceneProblem prob(g);
+  crp::SolverChoice ch = crp::parse_solver_spec("astar");
+  crp::RunOptions opt;
+  crp::Result r = crp::solve(prob, ch, opt);
+  return crp::geo::scene_plan_to_json(prob, ch, opt, r);
+}
+
+json small_scene() {
+  json j = room();
+  j["objects"].push_back(rect("a", 500, 300, 145, 30, 0));
+  j["objects"].push_back(rect("b", 500, 420, 145, 30, 0));
+  j["objects"].push_back(rect("c", 250, 600, 130, 30, 40));
+  j["objects"].push_back({{"name", "d"}, {"piece", {{"kind", "T"}, {"cell", 30}, {"center", {750, 650}}, {"angle", 10}}}});
+  j["obstacles"] = {square_obstacle(620, 250, 700, 330)};
+  return j;
+}
+
+sc::Options quick() {
+  sc::Options o;
+  o.rrt_iterations = 1500;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corruption", "[scene_check]") {
+  const json scene = small_scene();
+  const json plan = solve_scene(scene);
+  REQUIRE(plan["steps"].size() == 4);
+  const std::string st = scene.dump();
+  sc::Report ok = sc::check(st, plan.dump(), quick());
+  INFO(sc::report_table(ok));
+  REQUIRE(ok.readable);
+  CHECK(ok.ok);
+  CHECK(ok.claimed_total == Approx(ok.replay_total).epsilon(1e-9));
+  for (const auto& row : ok.steps) CHECK(row.rrt_cost >= 0);
+
+  auto rejected = [&](const json& bad, const std::string& scene_text = "") {
+    sc::Report r = sc::check(scene_text.empty() ? st : scene_text, bad.dump(), quick());
+    CHECK(r.readable);
+    CHECK_FALSE(r.ok);
+    return r.message;
+  };
+  SECTION("path through an object") {
+    json bad = plan;
+    // Step 0 drives through the centre of an object still in the room.
+    json& s0 = bad["steps"][0];
+    std::string other = s0["object"] == "c" ? "d" : "c";
+    P via = other == "c" ? P{250, 600} : P{750, 650};
+    json in = json::array({s0["path_in"][0], {via.x, via.y}, s0["base"]});
+    double old_len = 0, new_len = 0;
+    for (std::size_t i = 1; i < s0["path_in"].size(); ++i)
+      old_len += std::hypot(s0["path_in"][i][0].get<double>() - s0["path_in"][i - 1][0].get<double>(),
+                            s0["path_in"][i][1].get<double>() - s0["path_in"][i - 1][1].get<double>());
+    for (std::size_t i = 1; i < in.size(); ++i)
+      new_len += std::hypot(in[i][0].get<double>() - in[i - 1][0].get<double>(), in[i][1].get<double>() - in[i - 1][1].get<double>());
+    s0["path_in"] = in;
+    s0["cost"] = s0["cost"].get<double>() + new_len - old_len;  // consistent cost: only the collision is wrong
+    bad["cost"] = bad["cost"].get<double>() + new_len - old_len;
+    std::string m = rejected(bad);
+    CHECK(m.find("steps[0]") != std::string::npos);
+    CHECK(m.find("path_in") != std::string::npos);
+    CHECK(m.find("object '" + other + "'") != std::string::npos);
+  }
+  SECTION("wrong step cost") {
+    json bad = plan;
+    bad["steps"][1]["cost"] = bad["steps"][1]["cost"].get<double>() + 10;
+    bad["cost"] = bad["cost"].get<double>() + 10;
+    std::string m = rejected(bad);
+    CHECK(m.find("steps[1]") != std::string::npos);
+    CHECK(m.find("is not travel") != std::string::npos);
+  }
+  SECTION("wrong plan total") {
+    json bad = plan;
+    bad["cost"] = bad["cost"].get<double>() - 1;
+    CHECK(rejected(bad).find("not the sum of its step costs") != std::string::npos);
+  }
+  SECTION("grasp span above max_opening") {
+    json bad = plan;
+    json& c = bad["steps"][0]["grasp"]["contacts"];
+    // Slide contact 1 along its edge, away from contact 0: still on the boundary.
+    crp::geo::Scene g = crp::geo::parse_scene(scene);
+    int k = -1;
+    for (std::size_t i = 0; i < g.objects.size(); ++i)
+      if (g.objects[i].name == bad["steps"][0]["object"]) k = static_cast<int>(i);
+    REQUIRE(k >= 0);
+    // The boundary vertex farthest from contact 0.
+    P c0{c[0][0].get<double>(), c[0][1].get<double>()};
+    P far = c0;
+    for (auto v : g.objects[k].shape)
+      if (std::hypot(v.x - c0.x, v.y - c0.y) > sc::gm::dist(far, c0)) far = {v.x, v.y};
+    REQUIRE(sc::gm::dist(far, c0) > 40);
+    c[1] = {far.x, far.y};
+    std::string m = rejected(bad);
+    CHECK(m.find("span") != std::string::npos);
+    CHECK(m.find("max_opening") != std::string::npos);
+  }
+  SECTION("finger overlapping a neighbour") {
+    // A small object put under finger 0 of step 0: the plan ignores it.
+    json s2 = scene;
+    const json& f0 = plan["steps"][0]["grasp"]["fingers"][0];
+    double cx = 0, cy = 0;
+    for (const auto& v : f0) cx += v[0].get<double>() / f0.size(), cy += v[1].get<double>() / f0.size();
+    s2["objects"].push_back(rect("z", cx, cy, 6, 6, 0));
+    std::string m = rejected(plan, s2.dump());
+    CHECK(m.find("steps[0]") != std::string::npos);
+    CHECK(m.find("finger 0 overlaps object 'z'") != std::string::npos);
+  }
+  SECTION("object removed twice") {
+    json bad = plan;
+    bad["steps"].insert(bad["steps"].begin() + 1, plan["steps"][0]);
+    std::string m = rejected(bad);
+    CHECK(m.find("steps[1]") != std::string::npos);
+    CHECK(m.find("already removed") != std::string::npos);
+  }
+  SECTION("base too far from the grasp") {
+    json bad = plan;
+    json& s0 = bad["steps"][0];
+    s0["base"][0] = s0["base"][0].get<double>() + 5;
+    std::string m = rejected(bad);
+    CHECK(m.find("base") != std::string::npos);
+    CHECK(m.find("gripper.reach") != std::string::npos);
+  }
+  SECTION("an object never removed") {
+    json bad = plan;
+    bad["cost"] = bad["cost"].get<double>() - bad["steps"][3]["cost"].get<double>();
+    bad["steps"].erase(3);
+    CHECK(rejected(bad).find("never removed") != std::string::npos);
+  }
+  SECTION("a claimed path that is not a shortest path") {
+    // Detour: exit -> a point off to the side -> base, cost made consistent.
+    json bad = plan;
+    json& s = bad["steps"][0];
+    P e{s["path_in"][0][0].get<double>(), s["path_in"][0][1].get<double>()};
+    P b{s["base"][0].get<double>(), s["base"][1].get<double>()};
+    P mid = 0.5 * (e + b);
+    P off{mid.x - 60, mid.y};
+    const sc::SScene ss = sc::read_scene_json(scene);
+    std::vector<bool> removed(ss.objects.size(), false);
+    const sc::World w = sc::make_world(ss, removed);
+    if (!sc::disc_segment_ok(w, e, off, 30) || !sc::disc_segment_ok(w, off, b, 30)) off = {mid.x + 60, mid.y};
+    REQUIRE(sc::disc_segment_ok(w, e, off, 30));
+    REQUIRE(sc::disc_segment_ok(w, off, b, 30));
+    double old_len = 0;
+    for (std::size_t q = 1; q < s["path_in"].size(); ++q)
+      old_len += std::hypot(s["path_in"][q][0].get<double>() - s["path_in"][q - 1][0].get<double>(),
+                            s["path_in"][q][1].get<double>() - s["path_in"][q - 1][1].get<double>());
+    double new_len = sc::gm::dist(e, off) + sc::gm::dist(off, b);
+    s["path_in"] = json::array({{e.x, e.y}, {off.x, off.y}, {b.x, b.y}});
+    s["cost"] = s["cost"].get<double>() + new_len - old_len;
+    bad["cost"] = bad["cost"].get<double>() + new_len - old_len;
+    std::string m = rejected(bad);
+    CHECK(m.find("shorter path") != std::string::npos);
+  }
+}
+
+TEST_CASE("scene_check cross-check: visibility cost <= RRT* cost, within a few percent", "[scene_check]") {
+  // Generated SRN scenes with an obstacle, two exits and Tetris pieces,
+  // solved exactly; RRT* budget 3000 iterations per leg.
+  double worst = 0;
+  int legs_replanned = 0;
+  for (std::uint64_t seed : {2, 5, 6}) {  // seeds where the generator places the obstacle
+    crp::geo::SceneGenSpec spec;
+    spec.setting = "SRN";
+    spec.objects = 8;
+    spec.exits = 2;
+    spec.obstacles = 1;
+    spec.pieces = 0.25;
+    spec.seed = seed;
+    crp::geo::Scene g = crp::geo::generate_scene(spec);
+    json scene = crp::geo::scene_to_json(g);
+    json plan = solve_scene(scene);
+    sc::Options o;
+    o.seed = 11;
+    sc::Report rep = sc::check(scene.dump(), plan.dump(), o);
+    INFO("seed " << seed << "\n" << sc::report_table(rep));
+    REQUIRE(rep.readable);
+    CHECK(rep.ok);
+    for (const auto& row : rep.steps) {
+      REQUIRE(row.rrt_cost >= 0);
+      if (!row.radius_reduced) CHECK(row.rrt_cost >= row.replay_length * (1 - 1e-9));
+      CHECK(row.rel_diff <= 0.05);
+      worst = std::max(worst, row.rel_diff);
+      if (row.rrt_iterations > 0) ++legs_replanned;
+    }
+  }
+  CHECK(legs_replanned > 0);  // not only straight lines
+  WARN("worst RRT* excess over the visibility cost: " << 100 * worst << "%");
+}
+
+TEST_CASE("scene_check report: seed and options stored, same seed same numbers", "[scene_check]") {
+  const json scene = small_scene();
+  const json plan = solve_scene(scene);
+  sc::Options o = quick();
+  o.seed = 42;
+  sc::Report a = sc::check(scene.dump(), plan.dump(), o);
+  sc::Report b = sc::check(scene.dump(), plan.dump(), o);
+  REQUIRE(a.steps.size() == b.steps.size());
+  for (std::size_t i = 0; i < a.steps.size(); ++i) CHECK(a.steps[i].rrt_cost == b.steps[i].rrt_cost);
+  json r = json::parse(sc::report_json(a));
+  CHECK(r["seed"] == 42);
+  CHECK(r["options"]["rrt_iterations"] == 1500);
+  CHECK(r["steps"].size() == plan["steps"].size());
+  CHECK(r["steps"][0].contains("rel_diff"));
+  // Malformed inputs: unreadable, with the place named.
+  sc::Report bad = sc::check("{", plan.dump(), o);
+  CHECK_FALSE(bad.readable);
+  CHECK(bad.message.find("scene: not valid JSON") != std::string::npos);
+  json p2 = plan;
+  p2["steps"][0]["base"] = "here";
+  sc::Report bad2 = sc::check(scene.dump(), p2.dump(), o);
+  CHECK_FALSE(bad2.readable);
+  CHECK(bad2.message.find("steps[0].base") != std::string::npos);
+  json s2 = scene;
+  s2["objects"][0]["rectangle"]["size"] = {145};
+  sc::Report bad3 = sc::check(s2.dump(), plan.dump(), o);
+  CHECK_FALSE(bad3.readable);
+  CHECK(bad3.message.find("objects[0].rectangle.size") != std::string::npos);
+}
+
+TEST_CASE("scene_check CLI: crp check on a scene, exit codes 0 / 1 / 3 / 2, JSON report", "[scene_check]") {
+  const std::string dir = std::string(CRP_TEST_TMP) + "/scene_check_cli_" + std::to_string(::getpid());
+  std::system(("mkdir -p '" + dir + "'").c_str());
+  const json scene = small_scene();
+  const json plan = solve_scene(scene);
+  auto write = [&](const std::string& name, const json& j) {
+    std::ofstream(dir + "/" + name) << j.dump(2);
+    return dir + "/" + name;
+  };
+  const std::string s = write("scene.json", scene), p = write("plan.json", plan);
+  json bad = plan;
+  bad["steps"][0]["base"][0] = bad["steps"][0]["base"][0].get<double>() + 5;
+  const std::string pb = write("bad.json", bad);
+  json broken = scene;
+  broken.erase("workspace");
+  const std::string sb = write("broken.json", broken);
+  auto run = [&](const std::string& args) {
+    int rc = std::system((std::string(CRP_BIN) + " check " + args + " >'" + dir + "/out.txt' 2>&1").c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  };
+  const std::string rep = dir + "/report.json";
+  CHECK(run(s + " " + p + " --rrt-iterations 1500 --seed 5 --report " + rep) == 0);
+  json r = json::parse(std::ifstream(rep));
+  CHECK(r["ok"] == true);
+  CHECK(r["seed"] == 5);
+  CHECK(r["steps"].size() == 4);
+  CHECK(run(s + " " + pb + " --rrt-iterations 1500") == 1);
+  CHECK(run(sb + " " + p) == 3);
+  CHECK(run(s + " " + p + " --seed 0") == 2);
+  CHECK(run(s + " " + p + " --tolerance -1") == 2);
+}
+#endif
