@@ -4,7 +4,10 @@
 #   validate + decide it with CryptoMiniSat, reduce it to the gadget CRP,
 #   solve the CRP exactly, replay the plan with the independent checker,
 #   decode the plan back into an assignment, and verify the whole reduction
-#   (3 and 2 exits) against CryptoMiniSat. Outputs go to build/demo/.
+#   (3 and 2 exits) against CryptoMiniSat; then the geometric pipeline
+#   (Section 3.2) on the shipped SRN-15 scene: solve exactly and greedily,
+#   replay both plans with the independent RRT* checker, draw them.
+#   Outputs go to build/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -29,5 +32,14 @@ echo; echo "== 3. solve it exactly (astar, seed 1) and replay the plan independe
 
 echo; echo "== 4. verify the reduction on this formula against CryptoMiniSat (3 and 2 exits)"
 "$CRP" verify reduction "$F" --exits both --no-progress --report "$OUT/fig4-verify.json"
+
+echo; echo "== 5. a geometric scene (instances/data/scene-srn15-2exits.json): exact vs greedy, replayed, drawn"
+S=instances/data/scene-srn15-2exits.json
+"$CRP" solve "$S" --solver astar -o "$OUT/srn15-exact.json"
+"$CRP" solve "$S" --solver greedy -o "$OUT/srn15-greedy.json"
+"$CRP" check "$S" "$OUT/srn15-exact.json" --report "$OUT/srn15-exact-check.json"
+"$CRP" check "$S" "$OUT/srn15-greedy.json" --report "$OUT/srn15-greedy-check.json"
+"$CRP" render "$S" "$OUT/srn15-exact.json" -o "$OUT/srn15-exact.png"
+"$CRP" render "$S" "$OUT/srn15-greedy.json" -o "$OUT/srn15-greedy.png"
 
 echo; echo "demo: all steps passed; outputs in $OUT/"
