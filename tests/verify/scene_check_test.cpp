@@ -418,6 +418,47 @@ TEST_CASE("scene_check cross-check: visibility cost <= RRT* cost, within a few p
   WARN("worst RRT* excess over the visibility cost: " << 100 * worst << "%");
 }
 
+TEST_CASE("scene_check fails a step whose RRT* excess is above --tolerance", "[scene_check]") {
+  crp::geo::SceneGenSpec spec;
+  spec.setting = "SRN";
+  spec.objects = 8;
+  spec.exits = 2;
+  spec.obstacles = 1;
+  spec.pieces = 0.25;
+  spec.seed = 6;
+  json scene = crp::geo::scene_to_json(crp::geo::generate_scene(spec));
+  json plan = solve_scene(scene);
+  sc::Options o;
+  o.rrt_iterations = 300;  // a short budget: RRT* stays above the optimum
+  o.tolerance = 1e-9;
+  sc::Report rep = sc::check(scene.dump(), plan.dump(), o);
+  INFO(sc::report_table(rep));
+  CHECK_FALSE(rep.ok);
+  CHECK(rep.message.find("raise --rrt-iterations") != std::string::npos);
+  o.tolerance = 0.5;  // the same run passes with a loose tolerance
+  CHECK(sc::check(scene.dump(), plan.dump(), o).ok);
+}
+
+TEST_CASE("scene_check --footprint: the SE(2) rectangle is planned and reported per step", "[scene_check]") {
+  json scene = small_scene();
+  scene["robot"]["footprint"] = {{"length", 58}, {"width", 38}};
+  scene["gripper"]["reach"] = 60;  // the circumscribing disc (34.7) must fit beside the object
+  json plan = solve_scene(scene);
+  sc::Options o = quick();
+  o.footprint = true;
+  sc::Report rep = sc::check(scene.dump(), plan.dump(), o);
+  INFO(sc::report_table(rep));
+  REQUIRE(rep.readable);
+  CHECK(rep.ok);
+  CHECK(rep.radius == Approx(0.5 * std::hypot(58, 38)));
+  for (const auto& row : rep.steps) {
+    CHECK(row.rect_cost >= 0);
+    // The rectangle fits wherever its circumscribing disc does: it is never
+    // longer than the disc's RRT* path by more than RRT*'s own slack.
+    CHECK(row.rect_cost <= row.rrt_cost * 1.05);
+  }
+}
+
 TEST_CASE("scene_check report: seed and options stored, same seed same numbers", "[scene_check]") {
   const json scene = small_scene();
   const json plan = solve_scene(scene);

@@ -44,8 +44,33 @@ World make_world(const SScene& s, const std::vector<bool>& removed) {
       w.obstacles.push_back(&s.objects[k].shape);
       w.names.push_back("object '" + s.objects[k].name + "'");
     }
+  for (const Poly* o : w.obstacles) {
+    std::array<double, 4> b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (P q : *o) b = {std::min(b[0], q.x), std::min(b[1], q.y), std::max(b[2], q.x), std::max(b[3], q.y)};
+    w.boxes.push_back(b);
+  }
   return w;
 }
+
+namespace {
+
+// Bounding box of a point set grown by `margin`.
+std::array<double, 4> box_of(std::initializer_list<P> pts, double margin) {
+  std::array<double, 4> b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+  for (P q : pts) b = {std::min(b[0], q.x), std::min(b[1], q.y), std::max(b[2], q.x), std::max(b[3], q.y)};
+  return {b[0] - margin, b[1] - margin, b[2] + margin, b[3] + margin};
+}
+std::array<double, 4> box_of(const Poly& pts, double margin) {
+  std::array<double, 4> b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+  for (P q : pts) b = {std::min(b[0], q.x), std::min(b[1], q.y), std::max(b[2], q.x), std::max(b[3], q.y)};
+  return {b[0] - margin, b[1] - margin, b[2] + margin, b[3] + margin};
+}
+// Disjoint boxes: the exact test cannot fail (distance > margin), skip it.
+bool apart(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  return a[2] < b[0] || b[2] < a[0] || a[3] < b[1] || b[3] < a[1];
+}
+
+}  // namespace
 
 bool in_room(const World& w, P p) {
   const Poly& ws = w.scene->workspace;
@@ -104,10 +129,11 @@ std::string disc_segment_problem(const World& w, P a, P b, double r) {
 bool disc_segment_ok(const World& w, P a, P b, double r) {
   if (!in_room(w, a) || !in_room(w, b) || crosses_exit(w, a, b)) return false;
   const double need = r * (1 - kSlack);
-  for (const Poly* o : w.obstacles)
-    if (dist_segment_polygon(a, b, *o) < need) return false;
+  const auto sb = box_of({a, b}, r);
+  for (std::size_t i = 0; i < w.obstacles.size(); ++i)
+    if (!apart(sb, w.boxes[i]) && dist_segment_polygon(a, b, *w.obstacles[i]) < need) return false;
   for (const auto& wl : w.scene->walls)
-    if (dist_segment_segment(a, b, wl.a, wl.b) < need) return false;
+    if (!apart(sb, box_of({wl.a, wl.b}, 0)) && dist_segment_segment(a, b, wl.a, wl.b) < need) return false;
   return true;
 }
 
@@ -129,9 +155,11 @@ double wrap(double a) {  // to (-pi, pi]
 }
 
 bool convex_clear(const World& w, const Poly& c) {
-  for (const Poly* o : w.obstacles)
-    if (polygons_intersect(c, *o, w.eps)) return false;
+  const auto cb = box_of(c, 2 * w.eps);
+  for (std::size_t i = 0; i < w.obstacles.size(); ++i)
+    if (!apart(cb, w.boxes[i]) && polygons_intersect(c, *w.obstacles[i], w.eps)) return false;
   for (const auto& wl : w.scene->walls) {
+    if (apart(cb, box_of({wl.a, wl.b}, 0))) continue;
     for (std::size_t i = 0; i < c.size(); ++i)
       if (segments_intersect(c[i], c[(i + 1) % c.size()], wl.a, wl.b, w.eps)) return false;
     if (point_in_polygon(wl.a, c)) return false;
@@ -388,6 +416,17 @@ LegResult plan_rect(const World& w, P from, P to, double length, double width, u
                " in none of 16 orientations";
     return res;
   }
+  // A straight drive (turning on the way if needed) is already the shortest planar path.
+  for (double t0 : y0)
+    for (double t1 : y1)
+      if (rect_motion_ok(w, from, t0, to, t1, length, width)) {
+        res.found = true;
+        res.path = {from, to};
+        res.angles = {t0, t1};
+        res.length = dist(from, to);
+        res.iterations = 0;
+        return res;
+      }
   auto space = std::make_shared<ob::SE2StateSpace>();
   space->setBounds(room_bounds(w));
   auto si = std::make_shared<ob::SpaceInformation>(space);

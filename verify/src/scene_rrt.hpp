@@ -8,6 +8,7 @@
 
 #include "scene_model.hpp"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct World {
   const SScene* scene = nullptr;
   std::vector<const gm::Poly*> obstacles;
   std::vector<std::string> names;  // parallel to obstacles: "object 'a'", "obstacles[0]"
+  std::vector<std::array<double, 4>> boxes;  // parallel to obstacles: x0, y0, x1, y1 (a quick reject only)
   double eps = 0;  // 1e-9 x workspace diagonal
 };
 World make_world(const SScene& s, const std::vector<bool>& removed);
