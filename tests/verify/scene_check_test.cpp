@@ -209,14 +209,19 @@ TEST_CASE("scene_check SE(2): the rectangle passes a gap the circumscribing disc
   const sc::World w = sc::make_world(s, {});
   const double r = s.disc_radius();
   CHECK(r == Approx(0.5 * std::hypot(58, 38)));
+  // Diagonal ends: no straight drive fits the gap, RRT* in SE(2) must bend.
+  const P from{100, 100}, to{500, 500};
   sc::seed_ompl(3);
-  sc::LegResult disc = sc::plan_disc(w, {300, 100}, {300, 500}, r, 2000);
+  sc::LegResult disc = sc::plan_disc(w, from, to, r, 2000);
   CHECK_FALSE(disc.found);
   sc::seed_ompl(3);
-  sc::LegResult box = sc::plan_rect(w, {300, 100}, {300, 500}, 58, 38, 4000);  // budget: 4000 iterations
+  sc::LegResult box = sc::plan_rect(w, from, to, 58, 38, 4000);  // budget: 4000 iterations
   REQUIRE(box.found);
-  CHECK(box.length >= 400 * (1 - 1e-9));
-  CHECK(box.length <= 400 * 1.10);
+  CHECK(box.iterations == 4000);  // planned, not the straight-drive shortcut
+  CHECK(box.path.size() > 2);
+  const double straight = sc::gm::dist(from, to);
+  CHECK(box.length > straight * (1 + 1e-9));
+  CHECK(box.length <= straight * 1.15);
   REQUIRE(box.angles.size() == box.path.size());
   for (std::size_t i = 1; i < box.path.size(); ++i)
     CHECK(sc::rect_motion_ok(w, box.path[i - 1], box.angles[i - 1], box.path[i], box.angles[i], 58, 38));
