@@ -24,6 +24,10 @@
 // again; a verified group stays verified (its criterion involves only itself).
 // A group larger than max_group, or running past max_states, makes the answer
 // the single group of all objects: sound, it just disables clustering.
+// Saturation shortcut (also monotonicity): once an object's moves in state S
+// equal its bounds() (computed with every other object removed), they are the
+// same in every superset of S, with or without Q, so it is not compared there
+// again; a state whose every unremoved object is settled costs no query.
 // No CGAL here: plain double predicates from plane.hpp.
 #include "plane.hpp"
 
@@ -80,6 +84,7 @@ class Checker {
     eps_ = 1e-9 * std::hypot(wb.x1 - wb.x0, wb.y1 - wb.y0);
     tol_ = 1e-6 * std::hypot(wb.x1 - wb.x0, wb.y1 - wb.y0);
     dist_.assign(static_cast<std::size_t>(n_) * n_, 0.0);
+    settled_at_.resize(n_);
     boxes_.resize(n_);
     for (int k = 0; k < n_; ++k) boxes_[k] = box_of(s_.objects[k].shape);
     for (int k = 0; k < n_; ++k)
@@ -111,6 +116,22 @@ class Checker {
         return false;
     return true;
   }
+  // Is k's move list in `mv` exactly its bounds (options and costs)?
+  bool at_bound(int k, const std::vector<Move>& mv) const {
+    const auto& bd = p_.bounds(k);
+    std::size_t i = 0;
+    for (const auto& m : mv) {
+      if (m.object != k) continue;
+      if (i >= bd.size() || bd[i].enter != m.enter || bd[i].leave != m.leave || bd[i].cost != m.cost) return false;
+      ++i;
+    }
+    return i == bd.size();
+  }
+  bool settled(int k, const ObjectSet& S) const {
+    for (const auto& T : settled_at_[k])
+      if (S.contains_all(T)) return true;
+    return false;
+  }
   enum class Verdict { pass, fail, budget };
   // screen: only S = {} and S = P minus one object (cheap, catches most
   // interactions); otherwise every other proper subset (after a screen passed).
@@ -126,13 +147,12 @@ class Checker {
   std::vector<double> dist_;
   std::vector<Box> boxes_;
   std::vector<Move> buf_;
+  std::vector<std::vector<ObjectSet>> settled_at_;  // per object: removed sets where it is at its bound
   IndependentGroups out_;
 };
 
 Checker::Verdict Checker::check(const std::vector<int>& P, bool screen, ObjectSet& fail_state, Move& fail_move) {
   const int m = static_cast<int>(P.size());
-  std::vector<char> in_p(n_, 0);
-  for (int k : P) in_p[k] = 1;
   // States S, fewest removed first (interactions usually show early).
   std::vector<std::uint32_t> masks;
   for (std::uint32_t mask = 0; mask + 1 < (std::uint32_t{1} << m); ++mask) {
@@ -141,9 +161,8 @@ Checker::Verdict Checker::check(const std::vector<int>& P, bool screen, ObjectSe
   }
   std::stable_sort(masks.begin(), masks.end(),
                    [](std::uint32_t a, std::uint32_t b) { return std::popcount(a) < std::popcount(b); });
+  std::vector<char> need(n_, 0);
   for (std::uint32_t mask : masks) {
-    if (out_.states >= max_states_) return Verdict::budget;
-    ++out_.states;
     ObjectSet S(n_), SQ(n_);
     for (int k = 0; k < n_; ++k) SQ.add(k);
     for (int i = 0; i < m; ++i) {
@@ -152,15 +171,44 @@ Checker::Verdict Checker::check(const std::vector<int>& P, bool screen, ObjectSe
       else
         SQ.remove(P[i]);
     }
-    const auto a = moves_of(S, in_p);
-    const auto b = moves_of(SQ, in_p);
-    if (same(a, b)) continue;
+    // Objects already at their bound in a subset of S are settled here too.
+    bool any = false;
+    for (int i = 0; i < m; ++i) {
+      const int k = P[i];
+      need[k] = !(mask >> i & 1u) && !settled(k, S);
+      any = any || need[k];
+    }
+    if (!any) {
+      ++out_.skipped;
+      continue;
+    }
+    if (out_.states >= max_states_) return Verdict::budget;
+    ++out_.states;
+    const auto a = moves_of(S, need);
+    // Saturation: moves equal to the bounds (everything else removed) cannot
+    // improve, so by monotonicity they are the same in every superset of S.
+    any = false;
+    for (int i = 0; i < m; ++i) {
+      const int k = P[i];
+      if (!need[k]) continue;
+      if (at_bound(k, a)) {
+        settled_at_[k].push_back(S);
+        need[k] = 0;
+      }
+      any = any || need[k];
+    }
+    if (!any) continue;
+    std::vector<Move> a_need;
+    for (const auto& mv : a)
+      if (need[mv.object]) a_need.push_back(mv);
+    const auto b = moves_of(SQ, need);
+    if (same(a_need, b)) continue;
     fail_state = SQ;
     // A move that is new or cheaper with Q gone (monotonicity: b improves on a).
-    fail_move = b.empty() ? a.front() : b.front();
+    fail_move = b.empty() ? a_need.front() : b.front();
     for (const auto& mb : b) {
       bool match = false;
-      for (const auto& ma : a)
+      for (const auto& ma : a_need)
         if (ma.object == mb.object && ma.option == mb.option && ma.cost == mb.cost) match = true;
       if (!match) {
         fail_move = mb;

@@ -147,7 +147,8 @@ TEST_CASE("independent clusters: interactions() finds the stacks and astar's dec
   CHECK(ig.groups == expected);
   CHECK(ig.candidates == 3);
   CHECK(ig.merges == 0);
-  CHECK(ig.states == 15 + 7 + 7);  // every proper subset of every group, once
+  CHECK(ig.states + ig.skipped == 15 + 7 + 7);  // every proper subset of every group, once
+  CHECK(ig.queries <= 2 * ig.states);
   CHECK(components_of(p) == expected);
 
   const auto dp = run(p, "dp");
@@ -268,28 +269,32 @@ TEST_CASE("soundness sweep: astar with clustering equals dp on small generated s
   CHECK(scenes == 10);
 }
 
-// Cost of the check on the benchmark's scenes (hidden: run with
+// Cost of the group check on the benchmark's kind of scenes (hidden: run
 // `test_geometry "[clusters-bench]"`; prints one line per scene).
-TEST_CASE("cost of the group check on SRN scenes of 20 and 40 objects", "[.][clusters-bench]") {
-  for (int n : {20, 40})
-    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-      SceneGenSpec g;
-      g.setting = "SRN";
-      g.objects = n;
-      g.exits = 1;
-      g.seed = seed;
-      SceneProblem p(generate_scene(g));
-      const auto t0 = std::chrono::steady_clock::now();
-      const IndependentGroups ig = independent_groups(p);
-      const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::size_t largest = 0;
-      for (const auto& gr : ig.groups) largest = std::max(largest, gr.size());
-      std::cout << "SRN n=" << n << " seed=" << seed << ": groups " << ig.groups.size() << " (largest " << largest
-                << "), candidates " << ig.candidates << ", merges " << ig.merges << ", states " << ig.states
-                << ", queries " << ig.queries << ", fallback " << ig.fallback << ", " << ms << " ms\n";
-      CHECK(ig.states <= 16384);
-      std::size_t total = 0;
-      for (const auto& gr : ig.groups) total += gr.size();
-      CHECK(total == static_cast<std::size_t>(n));
-    }
+TEST_CASE("cost of the group check on generated scenes of 20 and 40 objects", "[.][clusters-bench]") {
+  for (const char* setting : {"SRN", "SRO", "SAN", "CRN"})
+    for (int n : {20, 40})
+      for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        SceneGenSpec g;
+        g.setting = setting;
+        g.objects = n;
+        g.exits = 1;
+        g.seed = seed;
+        SceneProblem p(generate_scene(g));
+        p.bounds(0);  // computed by every exact solver anyway; not part of the check's cost
+        const auto t0 = std::chrono::steady_clock::now();
+        const IndependentGroups ig = independent_groups(p);
+        const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::size_t largest = 0, total = 0;
+        for (const auto& gr : ig.groups) {
+          largest = std::max(largest, gr.size());
+          total += gr.size();
+        }
+        std::cout << setting << " n=" << n << " seed=" << seed << ": groups " << ig.groups.size() << " (largest "
+                  << largest << "), candidates " << ig.candidates << ", merges " << ig.merges << ", states "
+                  << ig.states << ", skipped " << ig.skipped << ", queries " << ig.queries << ", fallback "
+                  << ig.fallback << ", " << ms << " ms\n";
+        CHECK(ig.states <= 4096);
+        CHECK(total == static_cast<std::size_t>(n));
+      }
 }

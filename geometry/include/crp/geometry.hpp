@@ -189,7 +189,8 @@ class SceneProblem final : public Problem {
 // each object's moves then depend only on what is removed in its own group.
 struct IndependentGroups {
   std::vector<std::vector<int>> groups;  // a partition; each sorted, ordered by smallest object
-  std::uint64_t states = 0;        // states S compared (each: two available() queries)
+  std::uint64_t states = 0;        // states S compared (one or two available() queries each)
+  std::uint64_t skipped = 0;       // states S settled without a query (every object at its bound)
   std::uint64_t queries = 0;       // available() calls made by the check (culprit searches included)
   int candidates = 0;              // geometric candidate groups the check started from
   int merges = 0;                  // groups merged after a failed check
@@ -199,7 +200,7 @@ struct IndependentGroups {
 // states compared over the whole run. Past either cap the answer is the single
 // group of every object (sound, no clustering). Deterministic.
 IndependentGroups independent_groups(const SceneProblem& p, int max_group = 12,
-                                     std::uint64_t max_states = 16384);
+                                     std::uint64_t max_states = 4096);
 
 // ------------------------------------------------------ generators ---
 
