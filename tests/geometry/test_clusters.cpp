@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <numeric>
 
@@ -132,7 +133,12 @@ void require_moves_local(const crp::Problem& p, const std::vector<std::vector<in
 }  // namespace
 
 TEST_CASE("independent clusters: interactions() finds the stacks and astar's decomposition matches dp", "[clusters]") {
-  SceneProblem p(parse_scene(clusters_scene(false)));
+  const json doc = clusters_scene(false);
+  {
+    std::ofstream f(std::string(CRP_TEST_TMP) + "/clusters-scene.json");
+    f << doc.dump(1) << "\n";  // for `crp scene render` by hand
+  }
+  SceneProblem p(parse_scene(doc));
   REQUIRE(p.num_objects() == 10);
   const crp::ObjectSet none(10);
   CHECK(offers(p, none, 0));
