@@ -314,6 +314,8 @@ Report run(const std::string& scene_text, const std::string& plan_text, const Op
                       " where the claimed path exists: " + (lin.found ? lout.note : lin.note) +
                       " (planner failure, or raise --rrt-iterations)");
       } else {
+        for (P q : lin.path) row.rrt_path_in.push_back({q.x, q.y});
+        for (P q : lout.path) row.rrt_path_out.push_back({q.x, q.y});
         row.rrt_in = lin.length;
         row.rrt_out = lout.length;
         row.rrt_cost = lin.length + lout.length;
@@ -460,6 +462,8 @@ std::string report_json(const Report& r) {
       x["rrt_radius"] = s.rrt_radius;
       x["radius_reduced"] = s.radius_reduced;
       x["rrt_iterations"] = s.rrt_iterations;
+      x["rrt_path_in"] = s.rrt_path_in;
+      x["rrt_path_out"] = s.rrt_path_out;
     }
     if (s.rect_cost >= 0) {
       x["rect_cost"] = s.rect_cost;

@@ -8,6 +8,7 @@
 // graph). Plain types only; OMPL stays inside verify/src.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -36,6 +37,7 @@ struct StepRow {
   bool radius_reduced = false; // an endpoint is closer than r' to an obstacle: RRT* ran with its clearance
   double rect_cost = -1, rect_rel_diff = 0;       // SE(2) rectangle (--footprint); -1 when not run
   unsigned rrt_iterations = 0;
+  std::vector<std::array<double, 2>> rrt_path_in, rrt_path_out;  // the RRT* polylines (disc)
   std::string status = "ok";   // ok | warn | FAIL
   std::string message;         // why (first problem found in this step)
 };
