@@ -132,7 +132,7 @@ void require_moves_local(const crp::Problem& p, const std::vector<std::vector<in
 
 }  // namespace
 
-TEST_CASE("independent clusters: interactions() finds the stacks and astar's decomposition matches dp", "[clusters]") {
+TEST_CASE("independent clusters: interactions() finds the rows and astar's decomposition matches dp", "[clusters]") {
   const json doc = clusters_scene(false);
   {
     std::ofstream f(std::string(CRP_TEST_TMP) + "/clusters-scene.json");
@@ -273,6 +273,7 @@ TEST_CASE("soundness sweep: astar with clustering equals dp on small generated s
   }
   std::cout << "clusters sweep: " << splits << " of " << scenes << " generated scenes split into groups\n";
   CHECK(scenes == 10);
+  CHECK(splits >= 1);  // the sweep does exercise split scenes (3 of 10 when written)
 }
 
 // Cost of the group check on the benchmark's kind of scenes (hidden: run
