@@ -356,6 +356,15 @@ TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corr
     CHECK(m.find("base") != std::string::npos);
     CHECK(m.find("gripper.reach") != std::string::npos);
   }
+  SECTION("execution time") {
+    json timed = scene;
+    timed["timing"] = {{"speed", 100}, {"grasp_s", 3}, {"release_s", 2}};
+    json good = solve_scene(timed);
+    REQUIRE(good.contains("execution_time_s"));
+    CHECK(sc::check(timed.dump(), good.dump(), quick()).ok);
+    good["execution_time_s"] = good["execution_time_s"].get<double>() + 1;
+    CHECK(rejected(good, timed.dump()).find("execution_time_s") != std::string::npos);
+  }
   SECTION("an object never removed") {
     json bad = plan;
     bad["cost"] = bad["cost"].get<double>() - bad["steps"][3]["cost"].get<double>();

@@ -372,6 +372,17 @@ Report run(const std::string& scene_text, const std::string& plan_text, const Op
     rep.message = "plan cost " + num(rep.claimed_total) + " is not the sum of its step costs " + num(step_sum);
   if (rep.message.empty() && std::abs(rep.replay_total - rep.claimed_total) > kCostRel * std::max(1.0, std::abs(rep.claimed_total)))
     rep.message = "plan cost " + num(rep.claimed_total) + " is not travel + path lengths " + num(rep.replay_total);
+  if (rep.message.empty() && pdoc.contains("execution_time_s")) {
+    // Execution-time model: distance / speed + objects x (grasp + release).
+    if (!s.timing) rep.message = "plan carries execution_time_s but the scene has no timing block";
+    else if (!pdoc["execution_time_s"].is_number()) unreadable("execution_time_s", "must be a number");
+    else {
+      const double t = rep.replay_total / s.speed + static_cast<double>(steps.size()) * (s.grasp_s + s.release_s);
+      const double claimed = pdoc["execution_time_s"].get<double>();
+      if (std::abs(t - claimed) > kCostRel * std::max(1.0, std::abs(t)))
+        rep.message = "execution_time_s " + num(claimed) + " is not distance / speed + steps x (grasp_s + release_s) = " + num(t);
+    }
+  }
   rep.ok = rep.message.empty();
   return rep;
 }

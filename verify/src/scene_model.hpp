@@ -43,6 +43,8 @@ struct SScene {
   double radius = 0;                  // robot.radius
   std::optional<gm::P> footprint;     // {length, width}
   double max_opening = 0, finger_width = 0, finger_depth = 0, reach = 0;
+  bool timing = false;                // optional execution-time model (docs/scene.md "timing")
+  double speed = 1, grasp_s = 0, release_s = 0;
   int disc_sides = 16;
   double antipodal_tolerance_deg = 5.0;
   std::vector<SWall> walls;           // boundary minus exits

@@ -135,6 +135,13 @@ SScene read_scene_json(const json& doc) {
     s.antipodal_tolerance_deg = opt_num(*it, "antipodal_tolerance", 5.0, "planner");
   }
 
+  if (auto it = doc.find("timing"); it != doc.end()) {
+    s.timing = true;
+    s.speed = pos(need(*it, "timing", "speed"), "timing.speed");
+    s.grasp_s = num(need(*it, "timing", "grasp_s"), "timing.grasp_s");
+    s.release_s = num(need(*it, "timing", "release_s"), "timing.release_s");
+  }
+
   // Exits: a segment on one workspace edge.
   const json& ex = need(doc, "", "exits");
   if (!ex.is_array() || ex.empty()) bad("exits", "must be a non-empty array");
