@@ -219,6 +219,41 @@ TEST_CASE("a group that blocks the only way to another is merged with it", "[clu
   CHECK(crp::plan_cost(p, as.steps) == Approx(as.cost).epsilon(1e-9));
 }
 
+TEST_CASE("a far object that only lengthens the way to a group is merged with it", "[clusters]") {
+  // d stands on the straight way from exit S to the row of c's, far from
+  // them (no availability changes): only costs tell, and bitwise they do.
+  json j = test::room();
+  j["name"] = "detour";
+  add_row(j, "c", 500, 720, 90, 3);
+  j["objects"].push_back(test::rect("d", 500, 330, 190, 30, 0));
+  SceneProblem p(parse_scene(j));
+  const crp::ObjectSet none(4);
+  crp::ObjectSet d_gone(4);
+  d_gone.add(3);
+  REQUIRE(offers(p, none, 0));
+  REQUIRE(offers(p, none, 3));
+  auto cost = [&](const crp::ObjectSet& R, int k) {
+    std::vector<crp::Move> mv;
+    p.available(R, mv);
+    double c = crp::kInf;
+    for (const auto& m : mv)
+      if (m.object == k) c = std::min(c, m.cost);
+    return c;
+  };
+  CHECK(cost(d_gone, 0) < cost(none, 0));  // the way to c0 is straighter without d
+
+  const IndependentGroups ig = independent_groups(p);
+  CHECK(ig.candidates == 2);
+  CHECK(ig.merges == 1);
+  CHECK_FALSE(ig.fallback);
+  CHECK(ig.groups == std::vector<std::vector<int>>{{0, 1, 2, 3}});
+  const auto dp = run(p, "dp");
+  const auto as = run(p, "astar");
+  REQUIRE(dp.status == crp::Status::optimal);
+  REQUIRE(as.status == crp::Status::optimal);
+  CHECK(as.cost == Approx(dp.cost).epsilon(1e-9));
+}
+
 TEST_CASE("two exits with travel between them: clustering changes nothing", "[clusters]") {
   SceneProblem p(parse_scene(clusters_scene(true)));
   REQUIRE(p.num_exits() == 2);
