@@ -392,8 +392,8 @@ const std::vector<OptionBound>& SceneProblem::bounds(int object) const {
 OracleStats SceneProblem::stats() const { return impl_->st; }
 
 std::vector<std::vector<int>> SceneProblem::interactions() const {
-  // Exact and sound (geometry/src/clusters.cpp): objects interact when they
-  // share an independent group. Checked once through available(), then cached.
+  // Sound (geometry/src/clusters.cpp): objects interact when they share an
+  // independent group, proved through available() once, then cached.
   if (!impl_->inter) {
     std::vector<std::vector<int>> adj(impl_->n);
     for (const auto& g : independent_groups(*this).groups)

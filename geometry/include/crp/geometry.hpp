@@ -183,10 +183,12 @@ class SceneProblem final : public Problem {
 // ------------------------------------------------------- clusters ---
 
 // Independent object groups of a scene (paper Section 5.1, object clustering),
-// found by an exact, sound check (geometry/src/clusters.cpp): every group P is
-// independent of its complement Q, i.e. for every S subset of P the moves of
-// P's objects in state S equal (bitwise) those in state S + Q. By monotonicity
-// each object's moves then depend only on what is removed in its own group.
+// each proved by an exhaustive check through available() (geometry/src/
+// clusters.cpp): every group P is independent of its complement Q, i.e. for
+// every S subset of P the moves of P's objects in state S equal (bitwise)
+// those in state S + Q. By monotonicity each object's moves then depend only
+// on what is removed in its own group. Sound, but not always the finest such
+// partition (failed checks merge whole groups; the caps merge everything).
 struct IndependentGroups {
   std::vector<std::vector<int>> groups;  // a partition; each sorted, ordered by smallest object
   std::uint64_t states = 0;        // states S compared (one or two available() queries each)
