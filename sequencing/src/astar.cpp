@@ -363,16 +363,31 @@ Result run_astar(const Problem& p, const ParamValues& params, const RunOptions& 
   cfg.clustering = flag("clustering", true);
   if (p.num_exits() > 0xffff) throw InputError("astar: at most 65535 exits are supported");
 
+  std::uint64_t probe_expanded = 0;
+  exact::Budget total(opt.limits);  // wall clock from the start, probe included
   if (cfg.clustering && p.num_objects() > 1 && position_irrelevant(p)) {
+    // Finding the components can cost far more than an easy search (for a
+    // scene, interactions() checks groups through the oracle), so a flat
+    // search with a budget of n expansions goes first; most easy instances
+    // close within it (the free-removal rule collapses them).
+    {
+      Limits probe = opt.limits;
+      probe.max_expansions = std::min<std::uint64_t>(opt.limits.max_expansions, static_cast<std::uint64_t>(p.num_objects()));
+      Search s(p, cfg, probe);
+      Result r0 = s.run();
+      if (r0.status == Status::optimal || r0.status == Status::infeasible || probe.max_expansions == opt.limits.max_expansions)
+        return r0;
+      probe_expanded = r0.expanded;
+    }
     const auto comps = components(p);
     if (comps.size() > 1) {
       // Clustering (paper Section 5.1): with the robot position irrelevant,
       // the optimum is the sum of the components' optima.
-      exact::Budget total(opt.limits);
       Result r;
       r.status = Status::optimal;
       r.cost = 0.0;
       r.lower_bound = 0.0;
+      r.expanded = probe_expanded;
       for (const auto& comp : comps) {
         SubProblem sp(p, comp);
         Limits lim = opt.limits;
@@ -403,8 +418,13 @@ Result run_astar(const Problem& p, const ParamValues& params, const RunOptions& 
       return r;
     }
   }
-  Search s(p, cfg, opt.limits);
-  return s.run();
+  Limits lim = opt.limits;
+  lim.max_expansions -= std::min(lim.max_expansions, probe_expanded);
+  if (lim.time_limit_s != kInf) lim.time_limit_s = std::max(0.0, lim.time_limit_s - total.elapsed());
+  Search s(p, cfg, lim);
+  Result r = s.run();
+  r.expanded += probe_expanded;
+  return r;
 }
 
 }  // namespace
