@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -430,6 +431,26 @@ TEST_CASE("scene_check cross-check: visibility cost <= RRT* cost, within a few p
   }
   CHECK(legs_replanned > 0);  // not only straight lines
   WARN("worst RRT* excess over the visibility cost: " << 100 * worst << "%");
+}
+
+TEST_CASE("scene_check accepts astar plans of the authors' test cases (skips without ../shared)", "[scene_check]") {
+  const std::string dir = std::string(CRP_SHARED_DIR) + "/external/authors-testcases/";
+  for (const char* name : {"20_0.txt", "small_env_15_20_0.txt"}) {
+    std::ifstream in(dir + name);
+    if (!in) {
+      WARN(dir << name << " absent: skipped");
+      continue;
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    json scene = crp::geo::scene_to_json(crp::geo::import_authors(text.str(), crp::geo::ImportOptions{}, name));
+    json plan = solve_scene(scene);
+    sc::Report rep = sc::check(scene.dump(), plan.dump(), sc::Options{});
+    INFO(name << "\n" << sc::report_table(rep));
+    CHECK(rep.ok);
+    CHECK(rep.steps.size() == scene["objects"].size());
+    for (const auto& row : rep.steps) CHECK(row.rrt_cost >= row.replay_length * (1 - 1e-9));
+  }
 }
 
 TEST_CASE("scene_check fails a step whose RRT* excess is above --tolerance", "[scene_check]") {

@@ -332,12 +332,28 @@ ob::RealVectorBounds room_bounds(const World& w) {
   return b;
 }
 
+// Runs RRT* for `iterations` counted iterations; while it has no exact
+// solution, the same tree keeps growing in further rounds of `iterations`, up
+// to kEscalation rounds in all (narrow passages in large rooms). Returns the
+// iterations used.
+constexpr unsigned kEscalation = 8;
+unsigned grow(og::RRTstar& planner, const ob::ProblemDefinition& pdef, unsigned iterations) {
+  unsigned used = 0;
+  for (unsigned round = 0; round < kEscalation && (round == 0 || !pdef.hasExactSolution()); ++round) {
+    ob::IterationTerminationCondition itc(iterations);
+    planner.solve(itc);
+    used += iterations;
+  }
+  return used;
+}
+
 LegResult extract(const ob::ProblemDefinitionPtr& pdef, const ob::SpaceInformationPtr& si,
                   const ob::OptimizationObjectivePtr& obj, bool se2, unsigned iterations) {
   LegResult r;
   r.iterations = iterations;
   if (!pdef->hasExactSolution()) {
-    r.note = "RRT* found no path within " + std::to_string(iterations) + " iterations";
+    r.note = "RRT* found no path within " + std::to_string(iterations) + " iterations (" + std::to_string(kEscalation) +
+             " rounds of --rrt-iterations)";
     return r;
   }
   auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
@@ -402,9 +418,7 @@ LegResult plan_disc(const World& w, P from, P to, double r, unsigned iterations)
   auto planner = std::make_shared<og::RRTstar>(si);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  ob::IterationTerminationCondition itc(iterations);
-  planner->solve(itc);
-  return extract(pdef, si, obj, false, iterations);
+  return extract(pdef, si, obj, false, grow(*planner, *pdef, iterations));
 }
 
 LegResult plan_rect(const World& w, P from, P to, double length, double width, unsigned iterations) {
@@ -448,9 +462,7 @@ LegResult plan_rect(const World& w, P from, P to, double length, double width, u
   auto planner = std::make_shared<og::RRTstar>(si);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  ob::IterationTerminationCondition itc(iterations);
-  planner->solve(itc);
-  return extract(pdef, si, obj, true, iterations);
+  return extract(pdef, si, obj, true, grow(*planner, *pdef, iterations));
 }
 
 }  // namespace crp::scene_check

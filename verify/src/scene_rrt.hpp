@@ -67,8 +67,9 @@ struct LegResult {
 void seed_ompl(std::uint32_t seed);
 
 // RRT* (path-length objective) for the disc of radius r from `from` to `to`,
-// `iterations` counted planner iterations, then OMPL's path simplification
-// (each shortcut goes through the exact motion check).
+// `iterations` counted planner iterations (continued in further rounds of
+// `iterations`, up to 8 in all, while no path is found), then OMPL's path
+// simplification (each shortcut goes through the exact motion check).
 LegResult plan_disc(const World& w, gm::P from, gm::P to, double r, unsigned iterations);
 // RRT* in SE(2) for the rectangle; cost = planar length of the positions (the
 // turn is free); start and goal orientations free (16 candidates each).
