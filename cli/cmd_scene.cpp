@@ -118,6 +118,15 @@ int run_info(const std::string& file) {
             << s.planner.disc_sides << "-gon\n"
             << "grasps sampled " << grasps << "; removable now " << now << "; removable at all " << ever << "\n"
             << "visibility graph: " << st.nodes << " nodes, " << st.edges << " edges, built in " << build_s << " s\n";
+  t0 = std::chrono::steady_clock::now();
+  const geo::IndependentGroups g = geo::independent_groups(p);
+  const double group_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::size_t largest = 0;
+  for (const auto& grp : g.groups) largest = std::max(largest, grp.size());
+  std::cout << "independent groups: " << g.groups.size() << " (largest " << largest << ")"
+            << (g.fallback ? ", fallback to one group (a cap was reached)" : "") << "; " << g.states
+            << " states compared, " << g.queries << " oracle queries, " << g.merges << " merges, " << group_s
+            << " s\n";
   return kExitOk;
 }
 
