@@ -524,6 +524,53 @@ TEST_CASE("scene_check report: seed and options stored, same seed same numbers",
   CHECK(bad3.message.find("objects[0].rectangle.size") != std::string::npos);
 }
 
+TEST_CASE("scene_check: any field of a plan step deleted or retyped is rejected, never a crash", "[scene_check]") {
+  const json scene = small_scene();
+  const json plan = solve_scene(scene);
+  sc::Options o;
+  o.replan = false;  // replay and geometry only: the corruptions are caught before RRT*
+  REQUIRE(sc::check(scene.dump(), plan.dump(), o).ok);
+  const json wrong[] = {json(), json("x"), json(7), json::array(), json::object(), json::array({1, 2, 3})};
+  int cases = 0;
+  for (std::size_t i = 0; i < plan["steps"].size(); ++i)
+    for (auto it = plan["steps"][i].begin(); it != plan["steps"][i].end(); ++it) {
+      const std::string key = it.key();
+      sc::Report r;
+      if (key != "option") {  // optional: enter and leave determine it
+        json del = plan;
+        del["steps"][i].erase(key);
+        REQUIRE_NOTHROW(r = sc::check(scene.dump(), del.dump(), o));
+        INFO("steps[" << i << "] without " << key << ": " << r.message);
+        CHECK_FALSE(r.ok);
+        CHECK_FALSE(r.message.empty());
+      }
+      for (const json& w : wrong) {
+        json bad = plan;
+        bad["steps"][i][key] = w;
+        REQUIRE_NOTHROW(r = sc::check(scene.dump(), bad.dump(), o));
+        INFO("steps[" << i << "]." << key << " = " << w.dump() << ": " << r.message);
+        CHECK_FALSE(r.ok);
+        ++cases;
+      }
+    }
+  CHECK(cases > 100);
+  // Top-level fields of both files.
+  for (const char* key : {"format", "cost", "steps", "status"}) {
+    json bad = plan;
+    bad[key] = json::array({1});
+    REQUIRE_NOTHROW(sc::check(scene.dump(), bad.dump(), o));
+    CHECK_FALSE(sc::check(scene.dump(), bad.dump(), o).ok);
+  }
+  for (const char* key : {"workspace", "exits", "start", "robot", "gripper", "objects", "format"}) {
+    json bad = scene;
+    bad[key] = 3;
+    sc::Report r;
+    REQUIRE_NOTHROW(r = sc::check(bad.dump(), plan.dump(), o));
+    CHECK_FALSE(r.readable);
+    CHECK(r.message.find(key) != std::string::npos);
+  }
+}
+
 TEST_CASE("scene_check CLI: crp check on a scene, exit codes 0 / 1 / 3 / 2, JSON report", "[scene_check]") {
   const std::string dir = std::string(CRP_TEST_TMP) + "/scene_check_cli_" + std::to_string(::getpid());
   std::system(("mkdir -p '" + dir + "'").c_str());

@@ -235,13 +235,20 @@ Report run(const std::string& scene_text, const std::string& plan_text, const Op
   }
   if (!pdoc.is_object()) unreadable("(document)", "a crp-plan must be a JSON object");
   if (!pdoc.contains("format") || pdoc["format"] != "crp-plan") unreadable("format", "expected \"crp-plan\"");
-  const std::string status = pdoc.value("status", std::string());
+  if (!pdoc.contains("status") || !pdoc["status"].is_string()) unreadable("status", "missing or not a string");
+  const std::string status = pdoc["status"].get<std::string>();
+  if (status != "optimal" && status != "feasible" && status != "infeasible" && status != "unknown")
+    unreadable("status", "must be one of optimal, feasible, infeasible, unknown; got '" + status + "'");
   if (!pdoc.contains("steps")) {
     rep.message = "plan has status '" + status +
                   "' and no steps: the scene checker replays steps and cannot confirm a claim of infeasibility";
     return rep;
   }
   if (!pdoc["steps"].is_array()) unreadable("steps", "must be an array");
+  if (status != "optimal" && status != "feasible") {
+    rep.message = "a plan with steps must have status optimal or feasible, not '" + status + "'";
+    return rep;
+  }
   if (!pdoc.contains("cost") || !pdoc["cost"].is_number()) unreadable("cost", "a plan with steps needs a numeric 'cost'");
   rep.claimed_total = pdoc["cost"].get<double>();
 
@@ -401,6 +408,13 @@ Report check(const std::string& scene_json, const std::string& plan_json, const 
     rep.readable = false;
     rep.ok = false;
     rep.message = u.msg;
+  } catch (const json::exception& e) {  // a field of an unexpected JSON type somewhere not checked above
+    rep = Report{};
+    rep.options = opt;
+    rep.seed = opt.seed;
+    rep.readable = false;
+    rep.ok = false;
+    rep.message = std::string("malformed scene or plan: ") + e.what();
   }
   rep.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
