@@ -600,6 +600,7 @@ TEST_CASE("scene_check CLI: crp check on a scene, exit codes 0 / 1 / 3 / 2, JSON
   CHECK(run(s + " " + pb + " --rrt-iterations 1500") == 1);
   CHECK(run(sb + " " + p) == 3);
   CHECK(run(s + " " + p + " --seed 0") == 2);
+  CHECK(run(s + " " + p + " --footprint") == 3);  // the scene has no robot.footprint
   CHECK(run(s + " " + p + " --tolerance -1") == 2);
 }
 #endif

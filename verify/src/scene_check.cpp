@@ -233,6 +233,8 @@ Report run(const std::string& scene_text, const std::string& plan_text, const Op
   } catch (const InputError& e) {
     throw Unreadable{e.what()};
   }
+  if (opt.footprint && !s.footprint)
+    throw Unreadable{"scene: robot.footprint: missing, and --footprint plans the rectangular footprint"};
   if (!pdoc.is_object()) unreadable("(document)", "a crp-plan must be a JSON object");
   if (!pdoc.contains("format") || pdoc["format"] != "crp-plan") unreadable("format", "expected \"crp-plan\"");
   if (!pdoc.contains("status") || !pdoc["status"].is_string()) unreadable("status", "missing or not a string");
