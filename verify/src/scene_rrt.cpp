@@ -416,6 +416,10 @@ LegResult plan_disc(const World& w, P from, P to, double r, unsigned iterations)
   auto obj = std::make_shared<ob::PathLengthOptimizationObjective>(si);
   pdef->setOptimizationObjective(obj);
   auto planner = std::make_shared<og::RRTstar>(si);
+  // Informed sampling (RRT*'s own option): once a path is known, samples are
+  // drawn only where a shorter one could pass, which finds a better homotopy
+  // class far more often within the same budget (docs/replay-checker.md).
+  planner->setInformedSampling(true);
   planner->setProblemDefinition(pdef);
   planner->setup();
   return extract(pdef, si, obj, false, grow(*planner, *pdef, iterations));
