@@ -342,6 +342,18 @@ TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corr
     CHECK(m.find("steps[0]") != std::string::npos);
     CHECK(m.find("finger 0 overlaps object 'z'") != std::string::npos);
   }
+  SECTION("finger of the wrong shape") {
+    json bad = plan;
+    json& f = bad["steps"][0]["grasp"]["fingers"][1];
+    // Same area (26 x 14 = 364 = 13 x 28), other shape: stretched across, squeezed along.
+    P a{f[0][0].get<double>(), f[0][1].get<double>()}, b{f[1][0].get<double>(), f[1][1].get<double>()};
+    P d{f[3][0].get<double>(), f[3][1].get<double>()};
+    P u = (1.0 / sc::gm::dist(a, b)) * (b - a), v = (1.0 / sc::gm::dist(a, d)) * (d - a);
+    const double lu = sc::gm::dist(a, b) / 2, lv = sc::gm::dist(a, d) * 2;
+    P q[4] = {a, a + lu * u, a + lu * u + lv * v, a + lv * v};
+    for (int i = 0; i < 4; ++i) f[i] = {q[i].x, q[i].y};
+    CHECK(rejected(bad).find("finger 1 is not a gripper.finger rectangle") != std::string::npos);
+  }
   SECTION("object removed twice") {
     json bad = plan;
     bad["steps"].insert(bad["steps"].begin() + 1, plan["steps"][0]);

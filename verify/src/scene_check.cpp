@@ -123,8 +123,17 @@ void check_grasp(const SScene& s, const std::vector<bool>& removed, const StepIn
   for (int f = 0; f < 2; ++f) {
     const Poly fp = ccw(st.fingers[f]);
     const std::string nm = "finger " + std::to_string(f);
-    if (std::abs(signed_area(fp) - farea) > 1e-6 * farea)
-      throw StepFail{nm + " has area " + num(signed_area(fp)) + ", not gripper.finger width x depth = " + num(farea)};
+    bool rect = fp.size() == 4;
+    for (std::size_t i = 0; rect && i < 4; ++i) {
+      const double side = dist(fp[i], fp[(i + 1) % 4]);
+      const double want = (i % 2 == 0) == (std::abs(dist(fp[0], fp[1]) - s.finger_width) <= 1e-6 * s.finger_width)
+                              ? s.finger_width
+                              : s.finger_depth;
+      rect = std::abs(side - want) <= 1e-6 * want;
+    }
+    if (!rect || std::abs(signed_area(fp) - farea) > 1e-6 * farea)
+      throw StepFail{nm + " is not a gripper.finger rectangle " + num(s.finger_width) + " x " + num(s.finger_depth) +
+                     " (area " + num(std::abs(signed_area(fp))) + ")"};
     if (dist_point_boundary(st.contacts[f], fp) > tol) throw StepFail{nm + " does not touch its contact " + fmt(st.contacts[f])};
     if (!polygon_inside(fp, s.workspace, tol)) throw StepFail{nm + " is not inside the workspace"};
     const double min_overlap = 1e-7 * farea;
