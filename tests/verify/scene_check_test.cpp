@@ -342,6 +342,26 @@ TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corr
     CHECK(m.find("steps[0]") != std::string::npos);
     CHECK(m.find("finger 0 overlaps object 'z'") != std::string::npos);
   }
+  SECTION("contacts offset along their edges (closing direction off the normals)") {
+    json bad = plan;
+    json& c = bad["steps"][0]["grasp"]["contacts"];
+    crp::geo::Scene g = crp::geo::parse_scene(scene);
+    int k = -1;
+    for (std::size_t i = 0; i < g.objects.size(); ++i)
+      if (g.objects[i].name == bad["steps"][0]["object"]) k = static_cast<int>(i);
+    REQUIRE(k >= 0);
+    // Slide contact 1 by 8 along the edge that holds it (still on the outline, span < 40).
+    P c1{c[1][0].get<double>(), c[1][1].get<double>()};
+    const auto& sh = g.objects[k].shape;
+    P dir{0, 0};
+    for (std::size_t i = 0; i < sh.size(); ++i) {
+      P a{sh[i].x, sh[i].y}, b{sh[(i + 1) % sh.size()].x, sh[(i + 1) % sh.size()].y};
+      if (sc::gm::dist_point_segment(c1, a, b) < 1e-6 && sc::gm::dist(a, b) > 30) dir = (1.0 / sc::gm::dist(a, b)) * (b - a);
+    }
+    REQUIRE(sc::gm::norm(dir) > 0.5);
+    c[1] = {c1.x + 8 * dir.x, c1.y + 8 * dir.y};
+    CHECK(rejected(bad).find("closing direction") != std::string::npos);
+  }
   SECTION("finger of the wrong shape") {
     json bad = plan;
     json& f = bad["steps"][0]["grasp"]["fingers"][1];

@@ -113,12 +113,22 @@ void check_grasp(const SScene& s, const std::vector<bool>& removed, const StepIn
   if (span > s.max_opening * (1 + 1e-9))
     throw StepFail{"grasp span " + num(span) + " exceeds gripper.max_opening " + num(s.max_opening)};
   const double cos_tol = std::cos(s.antipodal_tolerance_deg * std::numbers::pi / 180.0) - 1e-9;
-  bool antipodal = false;
+  bool antipodal = false, along = false;
+  const P axis = span > 0 ? (1.0 / span) * (st.contacts[1] - st.contacts[0]) : P{0, 0};
   for (P n0 : normals_at(ob.shape, st.contacts[0], tol))
-    for (P n1 : normals_at(ob.shape, st.contacts[1], tol)) antipodal = antipodal || dot(n0, n1) <= -cos_tol;
+    for (P n1 : normals_at(ob.shape, st.contacts[1], tol))
+      if (dot(n0, n1) <= -cos_tol) {
+        antipodal = true;
+        // The fingers close along the contact line: within the tolerance of
+        // each contact's inward normal (-n0 at contact 0, -n1 at contact 1).
+        along = along || (dot(axis, -1.0 * n0) >= cos_tol && dot(-1.0 * axis, -1.0 * n1) >= cos_tol);
+      }
   if (!antipodal)
     throw StepFail{"grasp contact normals are not antiparallel within planner.antipodal_tolerance " +
                    num(s.antipodal_tolerance_deg) + " degrees"};
+  if (!along)
+    throw StepFail{"grasp closing direction (contact 0 -> contact 1) is not within planner.antipodal_tolerance " +
+                   num(s.antipodal_tolerance_deg) + " degrees of the contact normals"};
   const double farea = s.finger_width * s.finger_depth;
   for (int f = 0; f < 2; ++f) {
     const Poly fp = ccw(st.fingers[f]);
