@@ -433,7 +433,7 @@ TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corr
 
 TEST_CASE("scene_check cross-check: visibility cost <= RRT* cost, within a few percent", "[scene_check]") {
   // Generated SRN scenes with an obstacle, two exits and Tetris pieces,
-  // solved exactly; RRT* budget 3000 iterations per leg.
+  // solved exactly; RRT* budget 3000 iterations per leg, within 2% asserted.
   double worst = 0;
   int legs_replanned = 0;
   for (std::uint64_t seed : {2, 5, 6}) {  // seeds where the generator places the obstacle
@@ -456,7 +456,7 @@ TEST_CASE("scene_check cross-check: visibility cost <= RRT* cost, within a few p
     for (const auto& row : rep.steps) {
       REQUIRE(row.rrt_cost >= 0);
       if (!row.radius_reduced) CHECK(row.rrt_cost >= row.replay_length * (1 - 1e-9));
-      CHECK(row.rel_diff <= 0.05);
+      CHECK(row.rel_diff <= 0.02);  // measured worst here: 0.17%
       worst = std::max(worst, row.rel_diff);
       if (row.rrt_iterations > 0) ++legs_replanned;
     }
