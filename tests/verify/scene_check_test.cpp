@@ -257,6 +257,15 @@ sc::Options quick() {
   return o;
 }
 
+// The outline (as geometry reads it) of the object a plan step removes.
+crp::geo::Polygon step_object_shape(const json& scene, const json& step) {
+  const crp::geo::Scene g = crp::geo::parse_scene(scene);
+  for (const auto& o : g.objects)
+    if (o.name == step["object"]) return o.shape;
+  FAIL("step object not in the scene");
+  return {};
+}
+
 }  // namespace
 
 TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corruption", "[scene_check]") {
@@ -315,15 +324,11 @@ TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corr
     json bad = plan;
     json& c = bad["steps"][0]["grasp"]["contacts"];
     // Slide contact 1 along its edge, away from contact 0: still on the boundary.
-    crp::geo::Scene g = crp::geo::parse_scene(scene);
-    int k = -1;
-    for (std::size_t i = 0; i < g.objects.size(); ++i)
-      if (g.objects[i].name == bad["steps"][0]["object"]) k = static_cast<int>(i);
-    REQUIRE(k >= 0);
+    const crp::geo::Polygon shape = step_object_shape(scene, bad["steps"][0]);
     // The boundary vertex farthest from contact 0.
     P c0{c[0][0].get<double>(), c[0][1].get<double>()};
     P far = c0;
-    for (auto v : g.objects[k].shape)
+    for (auto v : shape)
       if (std::hypot(v.x - c0.x, v.y - c0.y) > sc::gm::dist(far, c0)) far = {v.x, v.y};
     REQUIRE(sc::gm::dist(far, c0) > 40);
     c[1] = {far.x, far.y};
@@ -345,14 +350,10 @@ TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corr
   SECTION("contacts offset along their edges (closing direction off the normals)") {
     json bad = plan;
     json& c = bad["steps"][0]["grasp"]["contacts"];
-    crp::geo::Scene g = crp::geo::parse_scene(scene);
-    int k = -1;
-    for (std::size_t i = 0; i < g.objects.size(); ++i)
-      if (g.objects[i].name == bad["steps"][0]["object"]) k = static_cast<int>(i);
-    REQUIRE(k >= 0);
+    const crp::geo::Polygon shape = step_object_shape(scene, bad["steps"][0]);
     // Slide contact 1 by 8 along the edge that holds it (still on the outline, span < 40).
     P c1{c[1][0].get<double>(), c[1][1].get<double>()};
-    const auto& sh = g.objects[k].shape;
+    const auto& sh = shape;
     P dir{0, 0};
     for (std::size_t i = 0; i < sh.size(); ++i) {
       P a{sh[i].x, sh[i].y}, b{sh[(i + 1) % sh.size()].x, sh[(i + 1) % sh.size()].y};
