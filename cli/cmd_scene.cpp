@@ -94,7 +94,7 @@ int run_solve(const SolveArgs& a, CLI::App* sub) {
   return kExitOk;
 }
 
-int run_info(const std::string& file) {
+int run_info(const std::string& file, bool groups) {
   geo::Scene s = geo::read_scene(file);
   auto t0 = std::chrono::steady_clock::now();
   geo::SceneProblem p(s);
@@ -118,6 +118,7 @@ int run_info(const std::string& file) {
             << s.planner.disc_sides << "-gon\n"
             << "grasps sampled " << grasps << "; removable now " << now << "; removable at all " << ever << "\n"
             << "visibility graph: " << st.nodes << " nodes, " << st.edges << " edges, built in " << build_s << " s\n";
+  if (!groups) return kExitOk;
   t0 = std::chrono::steady_clock::now();
   const geo::IndependentGroups g = geo::independent_groups(p);
   const double group_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -220,9 +221,12 @@ Registrar reg([](CLI::App& root, int* exit_code) {
   }
   {
     auto file = std::make_shared<std::string>();
+    auto groups = std::make_shared<bool>(false);
     CLI::App* sub = scene->add_subcommand("info", "validate a scene and print its pipeline statistics");
     sub->add_option("FILE", *file, "crp-scene (JSON)")->required();
-    sub->callback([file, exit_code] { *exit_code = run_info(*file); });
+    sub->add_flag("--groups", *groups,
+                  "also prove the independent object groups astar clusters by (oracle queries: can take seconds)");
+    sub->callback([file, groups, exit_code] { *exit_code = run_info(*file, *groups); });
   }
   // `crp scene render` and its top-level alias `crp render` (issue 5's spelling).
   for (CLI::App* parent : {scene, &root}) {

@@ -89,6 +89,11 @@ TEST_CASE("crp render (top-level alias) draws a shipped scene and its plan; crp 
   CHECK(std::filesystem::file_size(svg) > 500);
   CHECK(run("render " + scene + " " + scene + " -o " + png) == 3);  // a scene is not a plan
   CHECK(run("render " + scene) == 2);                                // no output given
+  const std::string info = tmp("example-info.txt");
+  REQUIRE(std::system((std::string(CRP_BIN) + " scene info " + scene + " --groups > " + info + " 2>&1").c_str()) == 0);
+  std::ifstream inf(info);
+  const std::string info_text((std::istreambuf_iterator<char>(inf)), std::istreambuf_iterator<char>());
+  CHECK(info_text.find("independent groups: ") != std::string::npos);
   const std::string md = tmp("bench.md");
   std::filesystem::remove(md);
   REQUIRE(run("scene bench --settings SRN CRN --sizes 5 --seeds 1 --probes 2 --time-limit 30 -o " + md) == 0);
