@@ -99,6 +99,14 @@ int run_scene_bench(const Args& a) {
   if (!exact.info->exact) throw UsageError("scene bench: --exact '" + a.exact + "' is not an exact solver");
   for (int n : a.sizes)
     if (n < 1 || n > 100) throw UsageError("scene bench: sizes must be in [1, 100]");
+  if (a.exits < 1 || a.exits > 4) throw UsageError("scene bench: --exits must be in [1, 4]");
+  for (const auto& setting : a.settings) {  // reject a bad setting before any run, not midway
+    geo::SceneGenSpec probe;
+    probe.setting = setting;
+    probe.objects = 1;
+    probe.exits = a.exits;
+    (void)geo::generate_scene(probe);
+  }
 
   std::ostringstream md;
   md << "Command: `crp scene bench --settings";

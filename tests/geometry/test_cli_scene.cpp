@@ -102,4 +102,7 @@ TEST_CASE("crp render (top-level alias) draws a shipped scene and its plan; crp 
   CHECK(text.find("| SRN | 5 | 1/1 |") != std::string::npos);
   CHECK(text.find("| CRN | 5 | 1/1 |") != std::string::npos);
   CHECK(run("scene bench --exact greedy --sizes 5 --seeds 1") == 2);  // greedy is not exact
+  std::filesystem::remove(md);
+  CHECK(run("scene bench --settings SRN XYZ --sizes 5 --seeds 1 -o " + md) == 2);  // rejected before any run
+  CHECK_FALSE(std::filesystem::exists(md));
 }
