@@ -5,6 +5,7 @@
 #include "cgal_ops.hpp"
 #include "plane.hpp"
 
+#include <crp/json_path.hpp>
 #include <crp/geometry.hpp>
 
 #include <cmath>
@@ -77,18 +78,15 @@ std::vector<std::vector<double>> boundary_travel(const Polygon& w, const std::ve
 
 namespace {
 
-std::string at(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i) + "]"; }
-std::string dot(const std::string& base, const char* key) { return base.empty() ? key : base + "." + key; }
+using json_path::at;
+using json_path::dot;
 
 class Reader {
  public:
   explicit Reader(std::string_view source) : source_(source) {}
 
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    std::string msg;
-    if (!source_.empty()) msg += std::string(source_) + ": ";
-    msg += (path.empty() ? std::string("(document)") : path) + ": " + what;
-    throw InputError(msg);
+    json_path::fail(source_, path, what);
   }
 
   void object(const json& v, const std::string& path) const {

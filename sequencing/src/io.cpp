@@ -1,6 +1,7 @@
 // Reader and writer of crp-abstract v1 and writer of crp-plan v1 (shared spec
 // crp-abstract.md; docs/formats.md). Every rule violation is reported once,
 // as an InputError naming the rule and the JSON path where it was broken.
+#include <crp/json_path.hpp>
 #include <crp/sequencing.hpp>
 
 #include <cmath>
@@ -19,10 +20,7 @@ class Reader {
   explicit Reader(std::string_view source) : source_(source) {}
 
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    std::string msg;
-    if (!source_.empty()) msg += std::string(source_) + ": ";
-    msg += (path.empty() ? std::string("(document)") : path) + ": " + what;
-    throw InputError(msg);
+    json_path::fail(source_, path, what);
   }
 
   const json& field(const json& obj, const std::string& path, const char* key) const {
@@ -50,8 +48,8 @@ class Reader {
   std::string_view source_;
 };
 
-std::string at(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i) + "]"; }
-std::string dot(const std::string& base, const char* key) { return base.empty() ? key : base + "." + key; }
+using json_path::at;
+using json_path::dot;
 
 }  // namespace
 
