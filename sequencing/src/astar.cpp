@@ -430,20 +430,20 @@ Result run_astar(const Problem& p, const ParamValues& params, const RunOptions& 
 }  // namespace
 
 SolverInfo astar_solver() {
-  SolverInfo s;
-  s.name = "astar";
-  s.exact = true;
-  s.summary =
-      "exact best-first search over (removed set, exit) with an admissible exit-visiting bound, "
-      "reachability, clustering, dominance pruning and the free-removal rule";
-  s.params = {
-      {"bound", true, 1, 0, 1, "0: sum of cheapest options; 1: also the exit-visiting bound (|E| <= 5)"},
-      {"free_removal", true, 1, 0, 1, "1: apply the free-removal rule (docs/solvers.md)"},
-      {"dominance", true, 1, 0, 1, "1: prune (S,e) dominated by (S,e') with g' + travel*(e',e) <= g"},
-      {"clustering", true, 1, 0, 1, "1: solve independent object groups apart when position is irrelevant"},
+  return SolverInfo{
+      .name = "astar",
+      .exact = true,
+      .summary =
+          "exact best-first search over (removed set, exit) with an admissible exit-visiting bound, "
+          "reachability, clustering, dominance pruning and the free-removal rule",
+      .params = {
+          {"bound", true, 1, 0, 1, "0: sum of cheapest options; 1: also the exit-visiting bound (|E| <= 5)"},
+          {"free_removal", true, 1, 0, 1, "1: apply the free-removal rule (docs/solvers.md)"},
+          {"dominance", true, 1, 0, 1, "1: prune (S,e) dominated by (S,e') with g' + travel*(e',e) <= g"},
+          {"clustering", true, 1, 0, 1, "1: solve independent object groups apart when position is irrelevant"},
+      },
+      .run = run_astar,
   };
-  s.run = run_astar;
-  return s;
 }
 
 }  // namespace crp

@@ -184,17 +184,17 @@ Result run_beam(const Problem& p, const ParamValues& pv, const RunOptions& opt) 
 }  // namespace
 
 SolverInfo beam_solver() {
-  SolverInfo s;
-  s.name = "beam";
-  s.exact = false;
-  s.summary =
-      "beam search over removal layers: keep the `width` best (removed set, exit) states by "
-      "g + remaining bound, merging duplicates";
-  s.params = {
-      {"width", true, 64, 1, 100000, "states kept per layer"},
+  return SolverInfo{
+      .name = "beam",
+      .exact = false,
+      .summary =
+          "beam search over removal layers: keep the `width` best (removed set, exit) states by "
+          "g + remaining bound, merging duplicates",
+      .params = {
+          {"width", true, 64, 1, 100000, "states kept per layer"},
+      },
+      .run = run_beam,
   };
-  s.run = run_beam;
-  return s;
 }
 
 }  // namespace crp

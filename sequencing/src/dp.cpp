@@ -225,14 +225,14 @@ Result run_dp(const Problem& p, const ParamValues&, const RunOptions& opt) {
 }  // namespace
 
 SolverInfo dp_solver() {
-  SolverInfo s;
-  s.name = "dp";
-  s.exact = true;
-  s.summary =
-      "exact forward dynamic programming over reachable removal sets, paper Eq. (1)/(2); "
-      "layers of (set, exit) costs in flat arenas, plan by backtracking";
-  s.run = run_dp;
-  return s;
+  return SolverInfo{
+      .name = "dp",
+      .exact = true,
+      .summary =
+          "exact forward dynamic programming over reachable removal sets, paper Eq. (1)/(2); "
+          "layers of (set, exit) costs in flat arenas, plan by backtracking",
+      .run = run_dp,
+  };
 }
 
 }  // namespace crp

@@ -52,15 +52,15 @@ Result run_greedy(const Problem& p, const ParamValues&, const RunOptions& opt) {
 }  // namespace
 
 SolverInfo greedy_solver() {
-  SolverInfo s;
-  s.name = "greedy";
-  s.exact = false;
-  s.summary =
-      "one-step best-first (paper Sec. 5.2): always remove the cheapest available object next; "
-      "ties by object index, then option index";
-  s.params = {};
-  s.run = run_greedy;
-  return s;
+  return SolverInfo{
+      .name = "greedy",
+      .exact = false,
+      .summary =
+          "one-step best-first (paper Sec. 5.2): always remove the cheapest available object next; "
+          "ties by object index, then option index",
+      .params = {},
+      .run = run_greedy,
+  };
 }
 
 }  // namespace crp

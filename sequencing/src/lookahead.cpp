@@ -139,19 +139,19 @@ Result run_lookahead(const Problem& p, const ParamValues& pv, const RunOptions& 
 }  // namespace
 
 SolverInfo lookahead_solver() {
-  SolverInfo s;
-  s.name = "lookahead";
-  s.exact = false;
-  s.summary =
-      "multi-step best-first (paper Sec. 5.2): search all k-step sequences, commit the first "
-      "move of the best, repeat";
-  s.params = {
-      {"k", true, 3, 1, 6, "search depth (horizon) in removals"},
-      {"estimate", true, 1, 0, 1,
-       "cost-to-go added at the horizon: 0 none (paper), 1 admissible remaining bound"},
+  return SolverInfo{
+      .name = "lookahead",
+      .exact = false,
+      .summary =
+          "multi-step best-first (paper Sec. 5.2): search all k-step sequences, commit the first "
+          "move of the best, repeat",
+      .params = {
+          {"k", true, 3, 1, 6, "search depth (horizon) in removals"},
+          {"estimate", true, 1, 0, 1,
+           "cost-to-go added at the horizon: 0 none (paper), 1 admissible remaining bound"},
+      },
+      .run = run_lookahead,
   };
-  s.run = run_lookahead;
-  return s;
 }
 
 }  // namespace crp

@@ -227,21 +227,21 @@ Result run_mcts(const Problem& p, const ParamValues& pv, const RunOptions& opt) 
 }  // namespace
 
 SolverInfo mcts_solver() {
-  SolverInfo s;
-  s.name = "mcts";
-  s.exact = false;
-  s.summary =
-      "Monte Carlo tree search (UCT, paper Sec. 5.2) with epsilon-greedy rollouts; returns the "
-      "cheapest complete plan seen";
-  s.params = {
-      {"iterations", true, 1000, 1, 1e9, "UCT iterations (one rollout each)"},
-      {"c", false, 1.0, 0.0, 100.0, "exploration constant, applied to costs normalised to [0,1]"},
-      {"seed", true, 0, 0, 9007199254740991.0,
-       "PRNG seed for std::mt19937_64; 0 = use the run's --seed"},
-      {"epsilon", false, 0.1, 0.0, 1.0, "rollout: chance of a uniformly random move instead of the least-excess one"},
+  return SolverInfo{
+      .name = "mcts",
+      .exact = false,
+      .summary =
+          "Monte Carlo tree search (UCT, paper Sec. 5.2) with epsilon-greedy rollouts; returns the "
+          "cheapest complete plan seen",
+      .params = {
+          {"iterations", true, 1000, 1, 1e9, "UCT iterations (one rollout each)"},
+          {"c", false, 1.0, 0.0, 100.0, "exploration constant, applied to costs normalised to [0,1]"},
+          {"seed", true, 0, 0, 9007199254740991.0,
+           "PRNG seed for std::mt19937_64; 0 = use the run's --seed"},
+          {"epsilon", false, 0.1, 0.0, 1.0, "rollout: chance of a uniformly random move instead of the least-excess one"},
+      },
+      .run = run_mcts,
   };
-  s.run = run_mcts;
-  return s;
 }
 
 }  // namespace crp
