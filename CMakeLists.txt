@@ -1,9 +1,10 @@
 # crp: a combinatorial reduction and verification toolkit for the clutter
 # removal problem (Tang & Yu, "Taming Combinatorial Challenges in Clutter
-# Removal"). This file wires the modules together; each module owns its own
-# CMakeLists.txt. CGAL is confined to geometry/ .cpp files (compile cost).
+# Removal"). This file wires the modules together in layer order
+# (docs/architecture.md); each module owns its CMakeLists.txt and lists its
+# sources explicitly. CGAL is confined to geometry/src/cgal_ops.cpp (compile cost).
 cmake_minimum_required(VERSION 3.20)
-project(crp VERSION 0.1.0 LANGUAGES CXX)
+project(crp VERSION 0.3.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,23 +20,27 @@ option(CRP_BUILD_TESTS "Build the Catch2 test suite" ON)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(cryptominisat5 REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(Boost REQUIRED)
+find_package(ompl REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
-add_compile_options(-Wall -Wextra)
+# Warnings for crp's own code only (not for the packages' headers).
+add_library(crp_warnings INTERFACE)
+target_compile_options(crp_warnings INTERFACE -Wall -Wextra)
 
-# Header-only bits every module may use (error types).
+# Header-only error types and exit codes every module may use.
 add_library(crp_common INTERFACE)
 target_include_directories(crp_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
+target_link_libraries(crp_common INTERFACE crp_warnings)
 
-add_subdirectory(sequencing)
-add_subdirectory(instances)
-add_subdirectory(verify)
-add_subdirectory(reduction)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/CMakeLists.txt)
-  add_subdirectory(geometry)
-endif()
-add_subdirectory(cli)
+add_subdirectory(instances)   # data layer: crp_model, crp_mpsat
+add_subdirectory(sequencing)  # the Problem oracle and the solvers
+add_subdirectory(geometry)    # scenes and their oracle (CGAL, Boost.Graph, Cairo)
+add_subdirectory(reduction)   # MPSAT -> gadget instances (data only)
+add_subdirectory(verify)      # the checkers and the reduction verifier
+add_subdirectory(cli)         # the thin `crp` binary
 
 if(CRP_BUILD_TESTS)
   enable_testing()

@@ -1,9 +1,15 @@
-# The `crp` command-line tool: main.cpp plus one cmd_*.cpp per command family.
-file(GLOB CRP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(crp ${CRP_CLI_SOURCES})
-target_link_libraries(crp PRIVATE crp_common CLI11::CLI11 nlohmann_json::nlohmann_json
-  crp_sequencing crp_check crp_mpsat crp_sat crp_reduction crp_verify crp_scene_check)
-if(TARGET crp_geometry)
-  target_link_libraries(crp PRIVATE crp_geometry)
-  target_compile_definitions(crp PRIVATE CRP_HAVE_GEOMETRY=1)
-endif()
+# The `crp` command-line tool: a thin shell over the libraries. main.cpp holds
+# the ordered command table; one cmd_*.cpp per command family.
+add_executable(crp
+  main.cpp
+  cmd_bench.cpp
+  cmd_mpsat.cpp
+  cmd_reduce.cpp
+  cmd_scene.cpp
+  cmd_scene_bench.cpp
+  cmd_solve.cpp
+  cmd_verify.cpp)
+target_compile_definitions(crp PRIVATE CRP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(crp PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json
+  crp_model crp_mpsat crp_sequencing crp_geometry crp_reduction
+  crp_check crp_sat crp_scene_check crp_verify)

@@ -10,7 +10,7 @@
 #include <crp/error.hpp>
 #include <crp/mpsat.hpp>
 #include <crp/reduction.hpp>
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <algorithm>
 #include <cmath>

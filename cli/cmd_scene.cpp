@@ -3,11 +3,10 @@
 // crp_geometry; errors are InputError (exit 3) or UsageError (exit 2).
 #include "command.hpp"
 
-#ifdef CRP_HAVE_GEOMETRY
 
 #include <crp/error.hpp>
 #include <crp/geometry.hpp>
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -248,4 +247,3 @@ Registrar reg([](CLI::App& root, int* exit_code) {
 
 }  // namespace
 }  // namespace crp::cli
-#endif  // CRP_HAVE_GEOMETRY

@@ -6,11 +6,10 @@
 // neither profits from the other's cache. Prints one markdown table.
 #include "command.hpp"
 
-#ifdef CRP_HAVE_GEOMETRY
 
 #include <crp/error.hpp>
 #include <crp/geometry.hpp>
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -238,4 +237,3 @@ void add_scene_bench(CLI::App* scene, int* exit_code) {
 }
 
 }  // namespace crp::cli
-#endif  // CRP_HAVE_GEOMETRY

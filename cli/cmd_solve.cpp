@@ -9,10 +9,8 @@
 #include <crp/check.hpp>
 #include <crp/scene_check.hpp>
 #include <crp/error.hpp>
-#include <crp/sequencing.hpp>
-#ifdef CRP_HAVE_GEOMETRY
+#include <crp/solver.hpp>
 #include <crp/geometry.hpp>
-#endif
 
 #include <charconv>
 #include <cmath>
@@ -121,15 +119,12 @@ int run_solve(const SolveArgs& a, CLI::App* sub) {
   }
   Result r;
   nlohmann::json plan;
-#ifdef CRP_HAVE_GEOMETRY
   if (declared_format(a.file) == "crp-scene") {  // a geometric scene: same solvers, scene cost oracle
     geo::Scene scene = geo::read_scene(a.file);
     geo::SceneProblem problem(scene);
     r = solve(problem, choice, opt);
     plan = geo::scene_plan_to_json(problem, choice, opt, r);
-  } else
-#endif
-  {
+  } else {
     Instance inst = read_instance(a.file);
     AbstractProblem problem(inst);
     r = solve(problem, choice, opt);

@@ -1,7 +1,18 @@
-# crp_sequencing: the abstract model, its files and every solver (paper
-# Sections 2, 3.2 and 5). Public header: include/crp/sequencing.hpp.
-file(GLOB CRP_SEQ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(crp_sequencing STATIC ${CRP_SEQ_SOURCES})
+# crp_sequencing: the cost-oracle contract (include/crp/problem.hpp) and every
+# solver behind one registry (include/crp/solver.hpp); paper Sections 3.2 and 5.
+# Depends on the data layer only.
+add_library(crp_sequencing STATIC
+  src/astar.cpp
+  src/beam.cpp
+  src/dp.cpp
+  src/exact_common.cpp
+  src/greedy.cpp
+  src/heuristic_common.cpp
+  src/lookahead.cpp
+  src/mcts.cpp
+  src/plan.cpp
+  src/problem.cpp
+  src/registry.cpp)
 target_include_directories(crp_sequencing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(crp_sequencing PUBLIC crp_common nlohmann_json::nlohmann_json)
+target_link_libraries(crp_sequencing PUBLIC crp_model)

@@ -7,7 +7,7 @@
 // white-box tests include it.
 #pragma once
 
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <chrono>
 #include <cstdint>

@@ -4,7 +4,7 @@
 // deterministic move order, and the dead-end rule (paper Prop. 1). Not part
 // of the public interface; see docs/heuristics.md.
 #pragma once
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <chrono>
 #include <cstdint>

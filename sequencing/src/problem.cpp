@@ -1,35 +1,13 @@
 // The abstract cost oracle (paper Section 2 and shared spec crp-abstract):
-// removed-set bitsets, the exit-travel closure, and AbstractProblem, which
-// answers "which removals are available now, at what cost" for an Instance.
-#include <crp/sequencing.hpp>
+// AbstractProblem answers "which removals are available now, at what cost"
+// for an Instance; plan_cost replays a step list through any oracle.
+#include <crp/problem.hpp>
+#include <crp/solver.hpp>
 
 #include <algorithm>
 #include <bit>
 
 namespace crp {
-
-int ObjectSet::count() const {
-  int c = 0;
-  for (auto w : w_) c += std::popcount(w);
-  return c;
-}
-
-bool ObjectSet::contains_all(const ObjectSet& other) const {
-  for (std::size_t i = 0; i < w_.size(); ++i)
-    if ((other.w_[i] & ~w_[i]) != 0) return false;
-  return true;
-}
-
-std::vector<std::vector<double>> travel_closure(const std::vector<std::vector<double>>& m) {
-  auto d = m;
-  const std::size_t n = d.size();
-  for (std::size_t i = 0; i < n; ++i) d[i][i] = 0.0;
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = 0; j < n; ++j)
-        if (d[i][k] + d[k][j] < d[i][j]) d[i][j] = d[i][k] + d[k][j];
-  return d;
-}
 
 std::string_view status_name(Status s) {
   switch (s) {

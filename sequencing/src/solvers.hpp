@@ -2,7 +2,7 @@
 // registry (registry.cpp) calls these in a fixed order; each solver file
 // declares its parameters once, in the ParamSpec table it returns.
 #pragma once
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 namespace crp {
 SolverInfo dp_solver();         // dp.cpp        exact, Eq. (1)/(2)

@@ -3,7 +3,7 @@
 // `crp solvers` and `crp export pddl` are run as processes (CRP_BIN) on files
 // under CRP_TEST_TMP, checking exit codes 0/1/2/3, that bad input gives one
 // message on stderr, and that a failed command leaves no (partial) output file.
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -21,7 +21,7 @@ OUT="$WORK/transcript.txt"
 # "time_s=..." pairs, and the source/work directories.
 normalise() {
   sed -E \
-    -e "s#$SRC#<src>#g" -e "s#$WORK#<work>#g" \
+    -e "s#$WORK#<work>#g" -e "s#$SRC#<src>#g" \
     -e 's/("([a-z_]*time[a-z_]*|[a-z_]*_s|[a-z_]*seconds|wall[a-z_]*)"): *-?[0-9.eE+-]+/\1: <t>/g' \
     -e 's/((time|wall|build|solve|check|total)[a-z_]*=)[0-9.eE+-]+( ?m?s)?/\1<t>/g' \
     -e 's/[0-9]+(\.[0-9]+)?(e-?[0-9]+)? ?(ms|s)\b/<t>/g'

@@ -10,7 +10,7 @@
 #include <crp/mpsat.hpp>
 #include <crp/reduction.hpp>
 #include <crp/sat.hpp>
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <cmath>
 #include <cstdlib>

@@ -7,7 +7,7 @@
 #include "../../sequencing/src/exact_common.hpp"  // white-box: the free-removal predicate
 #include "brute_force.hpp"
 
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 

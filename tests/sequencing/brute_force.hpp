@@ -5,7 +5,7 @@
 // and picks the best option per object by a tiny DP over the robot's exit.
 #pragma once
 
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <limits>
 #include <stdexcept>

@@ -3,7 +3,7 @@
 // into interaction components and solves each apart. The decomposition must
 // give the same optimum as a whole-instance dp solve, and must not apply when
 // travel makes the position matter.
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 

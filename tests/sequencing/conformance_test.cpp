@@ -7,7 +7,7 @@
 // plan whose replayed cost equals its reported cost and is >= the optimum.
 #include "brute_force.hpp"
 
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 

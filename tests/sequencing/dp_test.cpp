@@ -4,7 +4,7 @@
 // infeasibility, and runs on 256-object instances.
 #include "brute_force.hpp"
 
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -3,7 +3,7 @@
 // AbstractProblem oracle (availability iff R_o is removed), the solver-spec
 // parser driven by the registry's parameter tables, and the generator's
 // determinism in its seed.
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 // instances/data/greedy-trap.json, proof in docs/heuristics.md): greedy pays
 // 11 where 8.5 is optimal (ratio 1.29, the paper reports about 1.3), the
 // paper's k = 3 multi-step search (no estimate) solves it and k = 2 does not.
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 

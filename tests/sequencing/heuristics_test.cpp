@@ -4,7 +4,7 @@
 // hold every state, mcts whose iterations enumerate the whole tree),
 // deterministic in the seed, infeasibility found by the dead-end rule
 // (paper Prop. 1), counted budgets honoured, and 300-object instances solved.
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 

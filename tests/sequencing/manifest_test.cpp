@@ -2,7 +2,7 @@
 // instances and their expected answers): each file is solved by the exact
 // solvers dp and astar, which must report the expected status and optimum;
 // entries with "greedy_cost" also pin greedy's cost (Section 5.2 heuristic).
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 

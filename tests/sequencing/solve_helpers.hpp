@@ -2,7 +2,7 @@
 // spec with counted limits, and compare costs with the tolerance the tests
 // use everywhere (1e-9 relative, at least 1e-9 absolute).
 #pragma once
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <algorithm>
 #include <cmath>

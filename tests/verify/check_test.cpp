@@ -6,7 +6,7 @@
 // plans of a registry solver on seeded random instances and checks that random
 // single-field corruptions are always rejected.
 #include <crp/check.hpp>
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -7,13 +7,11 @@
 // rectangle passes a gap the circumscribing disc cannot.
 #include <crp/scene_check.hpp>
 
-#include "../../verify/src/scene_geom.hpp"
-#include "../../verify/src/scene_model.hpp"
-#include "../../verify/src/scene_rrt.hpp"
+#include "../../verify/scene_check/src/scene_geom.hpp"
+#include "../../verify/scene_check/src/scene_model.hpp"
+#include "../../verify/scene_check/src/scene_rrt.hpp"
 
-#ifdef CRP_HAVE_GEOMETRY
 #include <crp/geometry.hpp>
-#endif
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -83,10 +81,6 @@ TEST_CASE("scene_check primitives: distances, containment, overlap, hull", "[sce
 }
 
 TEST_CASE("scene_check reads rectangles, Tetris pieces and exit travel as geometry does", "[scene_check]") {
-#ifndef CRP_HAVE_GEOMETRY
-  WARN("geometry module absent: skipped");
-  return;
-#else
   json j = room();
   j["exits"].push_back({{"name", "W"}, {"from", {0, 600}}, {"to", {0, 760}}});
   j["exits"].push_back({{"name", "E"}, {"from", {1000, 100}}, {"to", {1000, 300}}});
@@ -116,7 +110,6 @@ TEST_CASE("scene_check reads rectangles, Tetris pieces and exit travel as geomet
     for (std::size_t b = 0; b < 3; ++b) CHECK(s.travel[a][b] == Approx(theirs[a][b]).epsilon(1e-12));
   CHECK(s.travel[0][1] == Approx(1180));  // docs/scene.md: S (500, 0) to W (0, 680)
   CHECK(s.walls.size() == 4 + 3);         // three edges split once by an opening
-#endif
 }
 
 TEST_CASE("scene_check exit travel: a given matrix is closed under shortest paths", "[scene_check]") {
@@ -228,7 +221,6 @@ TEST_CASE("scene_check SE(2): the rectangle passes a gap the circumscribing disc
     CHECK(sc::rect_motion_ok(w, box.path[i - 1], box.angles[i - 1], box.path[i], box.angles[i], 58, 38));
 }
 
-#ifdef CRP_HAVE_GEOMETRY
 namespace {
 
 // A scene solved by the geometry pipeline (astar) and written as a scene plan.
@@ -636,4 +628,3 @@ TEST_CASE("scene_check CLI: crp check on a scene, exit codes 0 / 1 / 3 / 2, JSON
   CHECK(run(s + " " + p + " --footprint") == 3);  // the scene has no robot.footprint
   CHECK(run(s + " " + p + " --tolerance -1") == 2);
 }
-#endif

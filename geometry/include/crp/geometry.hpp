@@ -6,7 +6,8 @@
 #pragma once
 
 #include <crp/error.hpp>
-#include <crp/sequencing.hpp>
+#include <crp/problem.hpp>
+#include <crp/solver.hpp>
 
 #include <nlohmann/json.hpp>
 

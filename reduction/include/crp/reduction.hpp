@@ -10,7 +10,7 @@
 #pragma once
 
 #include <crp/mpsat.hpp>
-#include <crp/sequencing.hpp>
+#include <crp/model.hpp>
 
 #include <string>
 #include <vector>

@@ -1,8 +1,8 @@
-// Reader and writer of crp-abstract v1 and writer of crp-plan v1 (shared spec
+// Reader and writer of crp-abstract v1 and writer of crp-plan v1 (data layer) (shared spec
 // crp-abstract.md; docs/formats.md). Every rule violation is reported once,
 // as an InputError naming the rule and the JSON path where it was broken.
 #include <crp/json_path.hpp>
-#include <crp/sequencing.hpp>
+#include <crp/model.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -309,31 +309,16 @@ json instance_to_json(const Instance& inst) {
   return doc;
 }
 
-json plan_to_json(const Problem& p, std::string_view instance_name, const SolverChoice& choice,
-                  const RunOptions& opt, const Result& r) {
+json plan_record_to_json(const PlanRecord& r) {
   json plan = json::object();
   plan["format"] = "crp-plan";
   plan["version"] = 1;
-  plan["instance"] = std::string(instance_name);
-  plan["solver"] = choice.info ? choice.info->name : "";
-  json params = json::object();
-  for (const auto& [k, v] : choice.params) {
-    bool integer = false;
-    if (choice.info)
-      for (const auto& s : choice.info->params)
-        if (s.name == k) integer = s.integer;
-    if (integer) params[k] = static_cast<long long>(std::llround(v));
-    else params[k] = v;
-  }
-  plan["params"] = params;
-  std::uint64_t seed = opt.seed;
-  // A solver's own `seed` parameter overrides the run seed; 0 means "not given"
-  // (mcts: seed 0 = use --seed), so the plan records the seed actually used.
-  if (auto it = choice.params.find("seed"); it != choice.params.end() && it->second != 0)
-    seed = static_cast<std::uint64_t>(it->second);
-  plan["seed"] = seed;
-  plan["status"] = std::string(status_name(r.status));
-  const bool has_plan = r.status == Status::optimal || r.status == Status::feasible;
+  plan["instance"] = r.instance;
+  plan["solver"] = r.solver;
+  plan["params"] = r.params;
+  plan["seed"] = r.seed;
+  plan["status"] = r.status;
+  const bool has_plan = r.status == "optimal" || r.status == "feasible";
   if (has_plan) plan["cost"] = r.cost;
   if (std::isfinite(r.lower_bound)) plan["lower_bound"] = r.lower_bound;
   plan["time_s"] = r.time_s;
@@ -344,10 +329,7 @@ json plan_to_json(const Problem& p, std::string_view instance_name, const Solver
   if (has_plan) {
     json steps = json::array();
     for (const auto& s : r.steps)
-      steps.push_back({{"object", p.object_name(s.object)},
-                       {"option", s.option},
-                       {"enter", p.exit_name(s.enter)},
-                       {"leave", p.exit_name(s.leave)},
+      steps.push_back({{"object", s.object}, {"option", s.option}, {"enter", s.enter}, {"leave", s.leave},
                        {"cost", s.cost}});
     plan["steps"] = steps;
   }

@@ -8,7 +8,7 @@
 
 #include <crp/mpsat.hpp>
 #include <crp/reduction.hpp>
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <cstdint>
 #include <functional>

@@ -9,7 +9,7 @@
 //    the robot at the option's enter exit, the object present and every
 //    required object removed, and puts the robot at the leave exit;
 //  - costs are multiplied by a scale and rounded to integers (:action-costs).
-#include <crp/sequencing.hpp>
+#include <crp/model.hpp>
 
 #include <algorithm>
 #include <cctype>

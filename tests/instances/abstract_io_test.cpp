@@ -3,7 +3,7 @@
 // one InputError naming the rule and the JSON path; valid files round-trip
 // through instance_to_json with unknown fields, per-object extras and meta
 // carried through; large instances (256 objects) load.
-#include <crp/sequencing.hpp>
+#include <crp/model.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -3,7 +3,7 @@
 // of nearby lower rank (a pile blocks what lies under it), so the instances are
 // feasible unless allow_cycles lets requirements also point to higher ranks.
 // Pure function of the spec: the PRNG and every draw are our own (portable).
-#include <crp/sequencing.hpp>
+#include <crp/model.hpp>
 
 #include <algorithm>
 #include <cmath>

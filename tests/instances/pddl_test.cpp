@@ -6,7 +6,7 @@
 // refused, and an exhaustive uniform-cost search over the PDDL state space of
 // small instances finds exactly the scaled optimum, so the encoding neither
 // allows a cheaper plan nor forbids an optimal one.
-#include <crp/sequencing.hpp>
+#include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,0 +1,84 @@
+// Solvers and their registry (paper Section 5: exact DP, Eq. (1)/(2), and the
+// heuristics of Section 5.2). One entry point, solve(); one registry table
+// whose declared parameters drive `crp solvers`, `--solver name:k=v` parsing,
+// range checks and the plan file's `params`. Solvers see only crp::Problem.
+#pragma once
+
+#include <crp/problem.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace crp {
+
+enum class Status { optimal, feasible, infeasible, unknown };
+std::string_view status_name(Status s);
+
+struct Result {
+  Status status = Status::unknown;
+  double cost = kInf;          // sum of step costs (kInf when no plan)
+  double lower_bound = 0.0;    // proven lower bound on the optimum
+  std::vector<Step> steps;
+  std::uint64_t expanded = 0;  // states expanded (solver-specific unit, documented)
+  std::uint64_t stored = 0;    // states stored at the peak
+  std::uint64_t peak_bytes = 0;  // solver's own data structures at the peak
+  double time_s = 0.0;
+  std::string stop_reason;     // "", "time-limit", "state-limit", "memory-limit", ...
+};
+
+struct ParamSpec {
+  std::string name;
+  bool integer = false;
+  double def = 0.0;
+  double lo = 0.0;
+  double hi = 0.0;
+  std::string help;
+};
+
+using ParamValues = std::map<std::string, double>;  // every declared param, defaults filled in
+
+struct Limits {
+  double time_limit_s = kInf;                 // wall clock, for users; tests use counts
+  std::uint64_t max_states = 50'000'000;      // stored-state cap
+  std::uint64_t max_bytes = 8ull << 30;       // memory cap for the solver's tables
+  std::uint64_t max_expansions = UINT64_MAX;  // counted budget (deterministic)
+};
+
+struct RunOptions {
+  std::uint64_t seed = 1;
+  Limits limits;
+};
+
+struct SolverInfo {
+  std::string name;
+  bool exact = false;
+  std::string summary;
+  std::vector<ParamSpec> params;
+  std::function<Result(const Problem&, const ParamValues&, const RunOptions&)> run;
+};
+
+// Every registered solver, in a fixed order.
+const std::vector<SolverInfo>& solver_registry();
+const SolverInfo* find_solver(std::string_view name);
+
+struct SolverChoice {
+  const SolverInfo* info = nullptr;
+  ParamValues params;
+};
+// Parses "name" or "name:k=v,k2=v2" against the registry; unknown names,
+// unknown keys, non-numbers and out-of-range values throw UsageError.
+SolverChoice parse_solver_spec(std::string_view spec);
+
+// Runs a solver and fills time_s. Checks nothing about the plan.
+Result solve(const Problem& p, const SolverChoice& choice, const RunOptions& opt);
+
+// crp-plan v1 for an abstract instance (names resolved through `p`).
+nlohmann::json plan_to_json(const Problem& p, std::string_view instance_name,
+                            const SolverChoice& choice, const RunOptions& opt,
+                            const Result& r);
+
+}  // namespace crp
