@@ -11,6 +11,7 @@ PKGS=(
   nlohmann-json3-dev libcli11-dev
   libcairo2-dev
   libompl-dev
+  python3
 )
 missing=()
 for p in "${PKGS[@]}"; do
