@@ -33,7 +33,7 @@ target_compile_options(crp_warnings INTERFACE -Wall -Wextra)
 # Header-only error types and exit codes every module may use.
 add_library(crp_common INTERFACE)
 target_include_directories(crp_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
-target_link_libraries(crp_common INTERFACE crp_warnings)
+target_link_libraries(crp_common INTERFACE crp_warnings nlohmann_json::nlohmann_json)
 
 add_subdirectory(instances)   # data layer: crp_model, crp_mpsat
 add_subdirectory(sequencing)  # the Problem oracle and the solvers

@@ -31,6 +31,8 @@ function(crp_test name prefix)
   catch_discover_tests(${name} TEST_PREFIX "${prefix}/" WORKING_DIRECTORY ${CRP_TEST_TMP})
 endfunction()
 
+crp_test(test_common common SOURCES common/input_test.cpp LIBS crp_common crp_model crp_mpsat)
+
 crp_test(test_instances instances
   SOURCES instances/abstract_io_test.cpp instances/pddl_test.cpp instances/manifest_test.cpp
           instances/mpsat_embed_test.cpp instances/mpsat_enumerate_test.cpp instances/mpsat_generate_test.cpp

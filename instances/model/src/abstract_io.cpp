@@ -1,6 +1,7 @@
 // Reader and writer of crp-abstract v1 and writer of crp-plan v1 (data layer) (shared spec
 // crp-abstract.md; docs/formats.md). Every rule violation is reported once,
 // as an InputError naming the rule and the JSON path where it was broken.
+#include <crp/input.hpp>
 #include <crp/json_path.hpp>
 #include <crp/model.hpp>
 
@@ -40,7 +41,7 @@ class Reader {
     if (!v.is_number()) fail(path, std::string(what) + " must be a number, got " + v.type_name());
     double x = v.get<double>();
     if (!std::isfinite(x)) fail(path, std::string(what) + " must be finite");
-    if (x < 0) fail(path, std::string(what) + " must be >= 0, got " + v.dump());
+    if (x < 0) fail(path, std::string(what) + " must be >= 0, got " + input::quote_value(v));
     return x;
   }
 
@@ -59,10 +60,10 @@ Instance parse_instance(const json& doc, std::string_view source) {
 
   const json& fmt = rd.field(doc, "", "format");
   if (!fmt.is_string() || fmt.get<std::string>() != "crp-abstract")
-    rd.fail("format", "expected \"crp-abstract\", got " + fmt.dump());
+    rd.fail("format", "expected \"crp-abstract\", got " + input::quote_value(fmt));
   const json& ver = rd.field(doc, "", "version");
   if (!ver.is_number_integer() || ver.get<long long>() != 1)
-    rd.fail("version", "unsupported version " + ver.dump() + " (this reader knows version 1)");
+    rd.fail("version", "unsupported version " + input::quote_value(ver) + " (this reader knows version 1)");
 
   Instance inst;
   if (auto it = doc.find("name"); it != doc.end()) {
@@ -111,7 +112,7 @@ Instance parse_instance(const json& doc, std::string_view source) {
                         std::to_string(ne));
       for (int j = 0; j < ne; ++j) {
         double x = rd.number(row[j], at(rp, j), "a travel cost");
-        if (i == j && x != 0.0) rd.fail(at(rp, j), "the diagonal must be zero, got " + row[j].dump());
+        if (i == j && x != 0.0) rd.fail(at(rp, j), "the diagonal must be zero, got " + input::quote_value(row[j]));
         inst.exit_travel[i][j] = x;
       }
     }
@@ -243,7 +244,7 @@ class PathTracker : public nlohmann::json_sax<json> {
 Instance parse_instance_text(std::string_view text, std::string_view source) {
   json doc;
   try {
-    doc = json::parse(text.begin(), text.end());
+    doc = input::parse_json(text, source);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for e.g. 1e999
     PathTracker tracker;
     json::sax_parse(text.begin(), text.end(), &tracker, nlohmann::detail::input_format_t::json, true);
@@ -260,13 +261,7 @@ Instance parse_instance_text(std::string_view text, std::string_view source) {
   return parse_instance(doc, source);
 }
 
-Instance read_instance(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_instance_text(ss.str(), path);
-}
+Instance read_instance(const std::string& path) { return parse_instance_text(input::read_file(path), path); }
 
 int exit_index(const Instance& inst, std::string_view name) {
   for (std::size_t i = 0; i < inst.exits.size(); ++i)

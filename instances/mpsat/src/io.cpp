@@ -5,6 +5,8 @@
 // that names the rule and the line or clauses involved.
 #include "internal.hpp"
 
+#include <crp/input.hpp>
+
 #include <charconv>
 #include <cstdlib>
 #include <fstream>
@@ -220,14 +222,7 @@ Formula parse(std::string_view text, std::string_view source) {
   return f;
 }
 
-Formula read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": read error");
-  return parse(ss.str(), path);
-}
+Formula read_file(const std::string& path) { return parse(input::read_file(path), path); }
 
 std::string to_dimacs(const Formula& f) {
   std::string s;
