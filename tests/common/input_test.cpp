@@ -92,3 +92,21 @@ TEST_CASE("the crp-abstract and MPSAT readers reject deep or non-regular inputs"
   CHECK(msg.find("expected \"crp-abstract\"") != std::string::npos);
   CHECK(msg.size() < 300);
 }
+
+TEST_CASE("first_invalid_utf8 finds ill-formed sequences", "[input]") {
+  CHECK(input::first_invalid_utf8("plain ascii") == std::string_view::npos);
+  CHECK(input::first_invalid_utf8("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80") == std::string_view::npos);
+  CHECK(input::first_invalid_utf8("caf\xe9") == 3);          // Latin-1 byte
+  CHECK(input::first_invalid_utf8("\xc0\xaf") == 0);         // overlong
+  CHECK(input::first_invalid_utf8("ab\xed\xa0\x80") == 2);   // surrogate
+  CHECK(input::first_invalid_utf8("\xf4\x90\x80\x80") == 0); // above U+10FFFF
+  CHECK(input::first_invalid_utf8("x\xe2\x82") == 1);        // truncated
+}
+
+TEST_CASE("the MPSAT reader rejects non-UTF-8 lines and huge declared counts", "[input]") {
+  CHECK(message_of([] { mpsat::parse("c caf\xe9\np cnf 1 2\n1 0\n-1 0\n", "u.cnf"); }) ==
+        "u.cnf:1: syntax: not valid UTF-8 (byte 0xE9 at column 6)");
+  CHECK(mpsat::parse("c caf\xc3\xa9\np cnf 1 2\n1 0\n-1 0\n", "ok.cnf").comments.at(0) == "caf\xc3\xa9");
+  CHECK(message_of([] { mpsat::parse("p cnf 1000000 2\n1 0\n-1 0\n", "big.cnf"); })
+            .find("declares 1000000 variables; this toolkit accepts at most 100000") != std::string::npos);
+}

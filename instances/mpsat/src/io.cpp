@@ -8,6 +8,7 @@
 #include <crp/input.hpp>
 
 #include <charconv>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -15,7 +16,7 @@
 namespace crp::mpsat {
 namespace {
 
-constexpr long long kMaxVars = 1 << 24;  // keeps per-variable tables small
+constexpr long long kMaxVars = 100000;  // docs/mpsat.md: work stays proportional to the file
 
 std::vector<std::string_view> split_ws(std::string_view line) {
   std::vector<std::string_view> out;
@@ -138,6 +139,14 @@ Formula parse(std::string_view text, std::string_view source) {
     std::string_view line = text.substr(start, end - start);
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    // Comments are carried into JSON outputs, so every line must be UTF-8
+    // (the same rule in every command that reads a formula).
+    if (const std::size_t bad = input::first_invalid_utf8(line); bad != std::string_view::npos) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(line[bad]));
+      throw InputError(loc(src, lineno) + "syntax: not valid UTF-8 (byte " + hex + " at column " +
+                       std::to_string(bad + 1) + ")");
+    }
     const auto tok = split_ws(line);
     if (!tok.empty()) {
       any_content = true;
