@@ -12,6 +12,7 @@ PKGS=(
   libcairo2-dev
   libompl-dev
   python3
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do
