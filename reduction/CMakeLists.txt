@@ -2,6 +2,7 @@
 # Lemma 1, Theorem 1, Corollary 1), forward/backward certificates, drawing.
 # Data only: it links the data layer, never a solver or the geometry.
 add_library(crp_reduction STATIC
+  src/layout.hpp
   src/reduce.cpp
   src/render.cpp)
 target_include_directories(crp_reduction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

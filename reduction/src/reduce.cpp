@@ -6,6 +6,8 @@
 // Theorem 1). docs/reduction.md gives the object table and the inequalities.
 #include <crp/reduction.hpp>
 
+#include "layout.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -18,8 +20,9 @@ namespace crp::reduction {
 namespace {
 
 using nlohmann::json;
-
-int var_of_lit(int lit) { return lit < 0 ? -lit : lit; }
+using detail::Layout;
+using detail::var_of_lit;
+using detail::layout_of;
 
 // Pure-literal elimination until a fixpoint, then drop unused variables.
 // Fills r.encoded, r.var_of, r.clause_of, r.forced, r.used.
@@ -124,185 +127,177 @@ bool satisfies(const mpsat::Formula& f, const std::vector<bool>& a) {
   return true;
 }
 
-Reduced reduce(const mpsat::Formula& f, const Params& p_in) {
+namespace {
+
+// The numbers every gadget reads (Section 4.2-4.4, Lemma 1): the weights,
+// W = w1 + w2 (the travel between M and a side exit), the exit indices
+// (with two exits, L = R = S) and whether the extra options are listed.
+struct Numbers {
+  double w1, w2, eps, W;
+  int M, L, R;
+  bool extras;
+};
+
+// Refuses what no construction can use (the checks reduce() documents).
+void check_params(const mpsat::Formula& f, const Params& p) {
   mpsat::validate(f);
-  if (p_in.exits != 2 && p_in.exits != 3)
-    throw UsageError("reduce: --exits must be 3 (Theorem 1) or 2 (Corollary 1), got " + std::to_string(p_in.exits));
-  for (auto [name, x] : {std::pair{"w1", p_in.w1}, {"w2", p_in.w2}, {"eps", p_in.eps}})
+  if (p.exits != 2 && p.exits != 3)
+    throw UsageError("reduce: --exits must be 3 (Theorem 1) or 2 (Corollary 1), got " + std::to_string(p.exits));
+  for (auto [name, x] : {std::pair{"w1", p.w1}, {"w2", p.w2}, {"eps", p.eps}})
     if (!std::isfinite(x)) throw UsageError(std::string("reduce: --") + name + " must be a finite number");
+}
 
-  Reduced r;
-  r.input = f;
-  normalise(r, p_in.construction == Construction::normalised);
-  const mpsat::Formula& F = r.encoded;
-  const int n = F.num_vars;
-  const int m = static_cast<int>(F.clauses.size());
-  r.n = n;
-  r.m = m;
+// The defaults of Params (w1 = 1, w2 = 4 (n + 2) w1, eps the largest power
+// of two <= w1 / (4 K')) for n variable gadgets and `objects` objects.
+Params with_defaults(Params p, int n, int objects) {
+  if (p.w1 <= 0) p.w1 = 1.0;
+  if (p.w2 <= 0) p.w2 = 4.0 * (n + 2) * p.w1;
+  if (p.eps <= 0) p.eps = largest_power_of_two_at_most(p.w1 / (4.0 * objects));
+  return p;
+}
 
-  // Embedding (leg orders decide the lowest lime/yellow of each variable).
-  mpsat::Embedding emb;
-  if (n > 0) emb = mpsat::embed(F);
-  else {
-    emb.pos_legs.assign(1, {});
-    emb.neg_legs.assign(1, {});
-  }
-  std::vector<bool> positive(m);
-  for (int j = 0; j < m; ++j) positive[j] = F.clauses[j].front() > 0;
+Numbers numbers_of(const Params& p) {
+  return {p.w1, p.w2, p.eps, p.w1 + p.w2, 0, 1, p.exits == 3 ? 2 : 1, p.extras};
+}
 
-  // ---- object indices ----
-  int next = 0;
-  r.green.assign(n + 1, -1);
-  r.orange.assign(n + 1, -1);
-  r.purple.assign(n + 1, -1);
-  for (int i = 1; i <= n; ++i) {
-    r.green[i] = next++;
-    r.orange[i] = next++;
-    r.purple[i] = next++;
-  }
-  std::map<std::pair<int, int>, int> conn;  // (encoded var, encoded clause) -> lime/yellow
-  std::vector<std::vector<int>> conns_of_clause(m);
-  for (int j = 0; j < m; ++j)
-    for (int l : F.clauses[j]) {
-      conn[{var_of_lit(l), j}] = next;
-      conns_of_clause[j].push_back(next++);
-    }
-  std::vector<int> clause_obj(m);
-  for (int j = 0; j < m; ++j) clause_obj[j] = next++;
-  r.cap = next++;
-  const int gray_l = next++, gray_r = next++;
-  const int N_obj = next;
+std::string input_clause_name(const Reduced& r, int j) { return "c" + std::to_string(r.clause_of[j] + 1); }
+std::string input_var_name(const Reduced& r, int i) { return std::to_string(r.var_of[i]); }
 
-  // ---- numbers ----
-  Params P = p_in;
-  if (P.w1 <= 0) P.w1 = 1.0;
-  if (P.w2 <= 0) P.w2 = 4.0 * (n + 2) * P.w1;
-  if (P.eps <= 0) P.eps = largest_power_of_two_at_most(P.w1 / (4.0 * N_obj));
-  r.params = P;
-  const double w1 = P.w1, w2 = P.w2, eps = P.eps, W = w1 + w2;
-  const int M = 0, L = 1, R = P.exits == 3 ? 2 : 1;
-  const bool X = P.extras;
-
-  Instance& inst = r.instance;
+// Section 4.4, Fig. 6: the exits M, L, R (or M, S with Corollary 1's two
+// exits) and their travel, W between M and a side, 2 W across.
+void place_exits(Instance& inst, const Params& p, double W) {
   inst.name = "crp-reduction";
-  if (P.exits == 3) {
+  if (p.exits == 3) {
     inst.exits = {"M", "L", "R"};
     inst.exit_travel = {{0, W, W}, {W, 0, 2 * W}, {W, 2 * W, 0}};
   } else {
     inst.exits = {"M", "S"};
     inst.exit_travel = {{0, W}, {W, 0}};
   }
-  inst.start = M;
-  inst.objects.resize(N_obj);
-  r.pieces.resize(N_obj);
+  inst.start = 0;
+}
 
-  auto input_clause_name = [&](int j) { return "c" + std::to_string(r.clause_of[j] + 1); };
-  auto xname = [&](int i) { return std::to_string(r.var_of[i]); };
-
-  // Lowest connection of each variable on each side (its leftmost leg).
-  auto lowest = [&](int i, bool pos) -> int {
-    const auto& legs = pos ? emb.pos_legs[i] : emb.neg_legs[i];
-    return legs.empty() ? -1 : conn.at({i, legs.front()});
-  };
-
-  for (int i = 1; i <= n; ++i) {
-    const int v = r.var_of[i];
-    for (bool pos : {true, false}) {
-      const int k = pos ? r.green[i] : r.orange[i];
-      const int side = pos ? L : R;
-      Object& o = inst.objects[k];
-      o.name = (pos ? "G" : "O") + xname(i);
-      r.pieces[k] = {pos ? Role::green : Role::orange, v, -1};
-      o.options.push_back(opt(M, M, 2 * w1, {}));  // 0: outer end, free
-      const int low = lowest(i, pos);
-      // 1: lowest part, once the lowest lime/yellow is gone. With none (paper
-      // reading, pure or unused variable) it is free from the start.
-      o.options.push_back(opt(M, M, 2 * eps, low >= 0 ? std::vector<int>{low} : std::vector<int>{}));
-      if (X) {  // outer end from the side exit, once the cap is gone
-        o.options.push_back(opt(M, side, W + 2 * eps, {r.cap}));
-        o.options.push_back(opt(side, M, W + 2 * eps, {r.cap}));
-        o.options.push_back(opt(side, side, 2 * w2 + 2 * eps, {r.cap}));
-      }
-    }
-    Object& pu = inst.objects[r.purple[i]];
-    pu.name = "P" + xname(i);
-    r.pieces[r.purple[i]] = {Role::purple, v, -1};
-    pu.options.push_back(opt(M, M, 2 * eps, {r.green[i]}));
-    pu.options.push_back(opt(M, M, 2 * eps, {r.orange[i]}));
-  }
-  for (int j = 0; j < m; ++j) {
-    const bool pos = positive[j];
-    const int side = pos ? L : R;
-    for (int l : F.clauses[j]) {
-      const int i = var_of_lit(l);
-      const int k = conn.at({i, j});
-      const int lit_obj = pos ? r.green[i] : r.orange[i];
-      Object& o = inst.objects[k];
-      o.name = std::string(pos ? "lime" : "yellow") + " x" + xname(i) + "->" + input_clause_name(j);
-      r.pieces[k] = {pos ? Role::lime : Role::yellow, r.var_of[i], r.clause_of[j]};
-      o.options.push_back(opt(M, M, 2 * eps, {lit_obj}));                       // 0: inner end
-      o.options.push_back(opt(M, M, 2 * W, {clause_obj[j]}));                   // 1: outer end from M
-      o.options.push_back(opt(side, side, 2 * eps, {clause_obj[j], r.cap}));    // 2: outer end from the side
-      if (X) {
-        o.options.push_back(opt(side, M, W + 2 * eps, {lit_obj, r.cap}));
-        o.options.push_back(opt(M, side, W + 2 * eps, {clause_obj[j], r.cap}));
-      }
-    }
-    Object& b = inst.objects[clause_obj[j]];
-    b.name = "clause " + input_clause_name(j);
-    r.pieces[clause_obj[j]] = {Role::clause, 0, r.clause_of[j]};
-    for (int l : conns_of_clause[j]) {  // thin handle exposed by any one of its connections
-      b.options.push_back(opt(M, M, 2 * W, {l}));
-      b.options.push_back(opt(side, side, 2 * eps, {l, r.cap}));
-      if (X) {
-        b.options.push_back(opt(M, side, W + 2 * eps, {l, r.cap}));
-        b.options.push_back(opt(side, M, W + 2 * eps, {l, r.cap}));
-      }
-    }
-  }
-  {
-    Object& c = inst.objects[r.cap];
-    c.name = "cap";
-    r.pieces[r.cap] = {Role::cap, 0, -1};
-    std::vector<int> ps;
-    for (int i = 1; i <= n; ++i) ps.push_back(r.purple[i]);
-    c.options.push_back(opt(M, M, 2 * eps, ps));  // 0: inner handle
-    if (P.exits == 3) {
-      for (int a : {L, R})
-        for (int b2 : {L, R}) c.options.push_back(opt(a, b2, 2 * W, {}));
-    } else {
-      c.options.push_back(opt(L, L, 2 * W, {}));
-    }
-  }
-  // Grays wait for the lowest-placed clause of their side: the clause of the
-  // lowest connection of the lowest variable that has one on that side.
+// Section 4.2: the variable gadget of encoded variable i. G_i (true) and
+// O_i (false) are each freed at the outer end for 2 w1, or at the lowest
+// part for 2 eps once the lowest lime (G_i) / yellow (O_i) is gone; P_i
+// waits for either of them.
+void variable_gadget(Reduced& r, const Layout& lay, const Numbers& z, int i) {
+  Instance& inst = r.instance;
+  const int v = r.var_of[i];
   for (bool pos : {true, false}) {
-    const int k = pos ? gray_l : gray_r;
+    const int k = pos ? r.green[i] : r.orange[i];
+    const int side = pos ? z.L : z.R;
+    Object& o = inst.objects[k];
+    o.name = (pos ? "G" : "O") + input_var_name(r, i);
+    r.pieces[k] = {pos ? Role::green : Role::orange, v, -1};
+    o.options.push_back(opt(z.M, z.M, 2 * z.w1, {}));  // 0: outer end, free
+    const int low = lay.lowest(i, pos);
+    // 1: lowest part, once the lowest lime/yellow is gone. With none (paper
+    // reading, pure or unused variable) it is free from the start.
+    o.options.push_back(opt(z.M, z.M, 2 * z.eps, low >= 0 ? std::vector<int>{low} : std::vector<int>{}));
+    if (z.extras) {  // outer end from the side exit, once the cap is gone
+      o.options.push_back(opt(z.M, side, z.W + 2 * z.eps, {r.cap}));
+      o.options.push_back(opt(side, z.M, z.W + 2 * z.eps, {r.cap}));
+      o.options.push_back(opt(side, side, 2 * z.w2 + 2 * z.eps, {r.cap}));
+    }
+  }
+  Object& pu = inst.objects[r.purple[i]];
+  pu.name = "P" + input_var_name(r, i);
+  r.pieces[r.purple[i]] = {Role::purple, v, -1};
+  pu.options.push_back(opt(z.M, z.M, 2 * z.eps, {r.green[i]}));
+  pu.options.push_back(opt(z.M, z.M, 2 * z.eps, {r.orange[i]}));
+}
+
+// Section 4.3: the clause gadget of encoded clause j. Each lime (positive
+// clause, side L) or yellow (negative, side R) connection is freed at its
+// inner end once its literal object is gone, or at its outer end once the
+// clause object is gone; the clause object's thin handle is exposed by any
+// one of its connections. The side-exit options need the cap gone.
+void clause_gadget(Reduced& r, const Layout& lay, const Numbers& z, int j) {
+  Instance& inst = r.instance;
+  const bool pos = lay.positive[j];
+  const int side = pos ? z.L : z.R;
+  const int cl = lay.clause_obj[j];
+  for (int l : r.encoded.clauses[j]) {
+    const int i = var_of_lit(l);
+    const int k = lay.conn.at({i, j});
+    const int lit_obj = pos ? r.green[i] : r.orange[i];
+    Object& o = inst.objects[k];
+    o.name = std::string(pos ? "lime" : "yellow") + " x" + input_var_name(r, i) + "->" + input_clause_name(r, j);
+    r.pieces[k] = {pos ? Role::lime : Role::yellow, r.var_of[i], r.clause_of[j]};
+    o.options.push_back(opt(z.M, z.M, 2 * z.eps, {lit_obj}));          // 0: inner end
+    o.options.push_back(opt(z.M, z.M, 2 * z.W, {cl}));                 // 1: outer end from M
+    o.options.push_back(opt(side, side, 2 * z.eps, {cl, r.cap}));      // 2: outer end from the side
+    if (z.extras) {
+      o.options.push_back(opt(side, z.M, z.W + 2 * z.eps, {lit_obj, r.cap}));
+      o.options.push_back(opt(z.M, side, z.W + 2 * z.eps, {cl, r.cap}));
+    }
+  }
+  Object& b = inst.objects[cl];
+  b.name = "clause " + input_clause_name(r, j);
+  r.pieces[cl] = {Role::clause, 0, r.clause_of[j]};
+  for (int l : lay.conns_of_clause[j]) {  // thin handle exposed by any one of its connections
+    b.options.push_back(opt(z.M, z.M, 2 * z.W, {l}));
+    b.options.push_back(opt(side, side, 2 * z.eps, {l, r.cap}));
+    if (z.extras) {
+      b.options.push_back(opt(z.M, side, z.W + 2 * z.eps, {l, r.cap}));
+      b.options.push_back(opt(side, z.M, z.W + 2 * z.eps, {l, r.cap}));
+    }
+  }
+}
+
+// Section 4.4, Fig. 6: the black cap around everything (its inner handle
+// needs every purple gone; from the side exits it costs 2 W) and the two
+// grays below, which wait for the lowest-placed clause of their side (or,
+// with GrayRule::all, for every clause of that side).
+void cap_and_grays(Reduced& r, const Layout& lay, const Numbers& z) {
+  Instance& inst = r.instance;
+  Object& c = inst.objects[r.cap];
+  c.name = "cap";
+  r.pieces[r.cap] = {Role::cap, 0, -1};
+  std::vector<int> ps;
+  for (int i = 1; i <= r.n; ++i) ps.push_back(r.purple[i]);
+  c.options.push_back(opt(z.M, z.M, 2 * z.eps, ps));  // 0: inner handle
+  if (r.params.exits == 3) {
+    for (int a : {z.L, z.R})
+      for (int b : {z.L, z.R}) c.options.push_back(opt(a, b, 2 * z.W, {}));
+  } else {
+    c.options.push_back(opt(z.L, z.L, 2 * z.W, {}));
+  }
+  for (bool pos : {true, false}) {
+    const int k = pos ? lay.gray_left : lay.gray_right;
     Object& g = inst.objects[k];
     g.name = pos ? "gray-left" : "gray-right";
     r.pieces[k] = {pos ? Role::gray_left : Role::gray_right, 0, -1};
     std::vector<int> req;
-    if (P.gray == GrayRule::all) {
-      for (int j = 0; j < m; ++j)
-        if (positive[j] == pos) req.push_back(clause_obj[j]);
-    } else {
-      for (int i = 1; i <= n && req.empty(); ++i) {
-        const auto& legs = pos ? emb.pos_legs[i] : emb.neg_legs[i];
-        if (!legs.empty()) req.push_back(clause_obj[legs.front()]);
-      }
+    if (r.params.gray == GrayRule::all) {
+      for (int j = 0; j < r.m; ++j)
+        if (lay.positive[j] == pos) req.push_back(lay.clause_obj[j]);
+    } else if (const int j = lay.lowest_clause(pos); j >= 0) {
+      req.push_back(lay.clause_obj[j]);
     }
-    g.options.push_back(opt(M, M, 2 * eps, req));
+    g.options.push_back(opt(z.M, z.M, 2 * z.eps, req));
   }
-  for (int k = 0; k < N_obj; ++k) {
-    json& e = inst.objects[k].extra;
+}
+
+// Each object's "extra": its role, and the input variable / clause it stands for.
+void tag_roles(Reduced& r) {
+  for (std::size_t k = 0; k < r.instance.objects.size(); ++k) {
+    json& e = r.instance.objects[k].extra;
     e["role"] = role_name(r.pieces[k].role);
     if (r.pieces[k].var) e["var"] = r.pieces[k].var;
     if (r.pieces[k].clause >= 0) e["clause"] = "c" + std::to_string(r.pieces[k].clause + 1);
   }
+}
 
-  // ---- claims ----
-  r.bound = P.exits == 3 ? (2.0 * n + 4) * w1 + 4 * w2 : (2.0 * n + 2) * w1 + 2 * w2;
-  r.eps_removals = N_obj - n;
+// The claims (docs/reduction.md): Lemma 1's bound, the eps budget 2 eps K,
+// the threshold T = bound + budget, the UNSAT gap, and the inequalities of
+// the proof that the chosen numbers violate (as warnings).
+void claims(Reduced& r, const Numbers& z) {
+  const int n = r.n;
+  const double w1 = z.w1, w2 = z.w2, eps = z.eps, W = z.W;
+  r.bound = r.params.exits == 3 ? (2.0 * n + 4) * w1 + 4 * w2 : (2.0 * n + 2) * w1 + 2 * w2;
+  r.eps_removals = static_cast<int>(r.instance.objects.size()) - n;
   const double budget = 2 * eps * r.eps_removals;
   r.threshold = r.bound + budget;
   // Cheapest ways an UNSAT plan can pay for the missing clause (docs):
@@ -319,15 +314,19 @@ Reduced reduce(const mpsat::Formula& f, const Params& p_in) {
                          " is not below the UNSAT gap; the threshold does not separate");
   if (!(eps > 0) || !(w1 > 0) || !(w2 > 0) || !finite_nonneg(eps))
     throw UsageError("reduce: w1, w2 and eps must be positive");
+}
 
-  json& meta = inst.meta;
+// The instance's meta block: how it was built, the numbers and the claims.
+void write_meta(Reduced& r, const mpsat::Formula& f) {
+  const Params& P = r.params;
+  json& meta = r.instance.meta;
   meta["generator"] = "crp reduce (paper Section 4, Theorem 1 / Corollary 1)";
   meta["construction"] = P.construction == Construction::normalised ? "normalised" : "paper";
   meta["gray_rule"] = P.gray == GrayRule::lowest ? "lowest" : "all";
   meta["extras"] = P.extras;
   meta["exits"] = P.exits;
-  meta["vars"] = n;
-  meta["clauses"] = m;
+  meta["vars"] = r.n;
+  meta["clauses"] = r.m;
   meta["input_vars"] = f.num_vars;
   meta["input_clauses"] = f.clauses.size();
   meta["formula"] = mpsat::to_dimacs(f);
@@ -337,9 +336,9 @@ Reduced reduce(const mpsat::Formula& f, const Params& p_in) {
     else if (!r.used[v]) elim.push_back({{"var", v}, {"value", false}, {"why", "unused"}});
   }
   meta["eliminated"] = elim;
-  meta["w1"] = w1;
-  meta["w2"] = w2;
-  meta["eps"] = eps;
+  meta["w1"] = P.w1;
+  meta["w2"] = P.w2;
+  meta["eps"] = P.eps;
   meta["bound"] = r.bound;
   meta["eps_removals"] = r.eps_removals;
   meta["threshold"] = r.threshold;
@@ -347,6 +346,71 @@ Reduced reduce(const mpsat::Formula& f, const Params& p_in) {
   meta["claim"] = "formula satisfiable <=> optimum <= threshold; unsatisfiable => optimum >= threshold + unsat_gap";
   meta["decode"] = "x_v = true iff G_v is removed before the cap";
   if (!r.warnings.empty()) meta["warnings"] = r.warnings;
+}
+
+}  // namespace
+
+Layout detail::layout_of(const mpsat::Formula& F) {
+  Layout lay;
+  const int n = lay.n = F.num_vars;
+  const int m = lay.m = static_cast<int>(F.clauses.size());
+  // Embedding (leg orders decide the lowest lime/yellow of each variable).
+  if (n > 0) lay.emb = mpsat::embed(F);
+  else {
+    lay.emb.pos_legs.assign(1, {});
+    lay.emb.neg_legs.assign(1, {});
+  }
+  lay.positive.resize(m);
+  for (int j = 0; j < m; ++j) lay.positive[j] = F.clauses[j].front() > 0;
+  int next = 0;
+  lay.green.assign(n + 1, -1);
+  lay.orange.assign(n + 1, -1);
+  lay.purple.assign(n + 1, -1);
+  for (int i = 1; i <= n; ++i) {
+    lay.green[i] = next++;
+    lay.orange[i] = next++;
+    lay.purple[i] = next++;
+  }
+  lay.conns_of_clause.resize(m);
+  for (int j = 0; j < m; ++j)
+    for (int l : F.clauses[j]) {
+      lay.conn[{var_of_lit(l), j}] = next;
+      lay.conns_of_clause[j].push_back(next++);
+    }
+  lay.clause_obj.resize(m);
+  for (int j = 0; j < m; ++j) lay.clause_obj[j] = next++;
+  lay.cap = next++;
+  lay.gray_left = next++;
+  lay.gray_right = next++;
+  lay.objects = next;
+  return lay;
+}
+
+Reduced reduce(const mpsat::Formula& f, const Params& p_in) {
+  check_params(f, p_in);
+  Reduced r;
+  r.input = f;
+  normalise(r, p_in.construction == Construction::normalised);
+  const Layout lay = layout_of(r.encoded);
+  r.n = lay.n;
+  r.m = lay.m;
+  r.green = lay.green;
+  r.orange = lay.orange;
+  r.purple = lay.purple;
+  r.cap = lay.cap;
+  r.params = with_defaults(p_in, lay.n, lay.objects);
+  const Numbers z = numbers_of(r.params);
+
+  place_exits(r.instance, r.params, z.W);
+  r.instance.objects.resize(lay.objects);
+  r.pieces.resize(lay.objects);
+  for (int i = 1; i <= r.n; ++i) variable_gadget(r, lay, z, i);
+  for (int j = 0; j < r.m; ++j) clause_gadget(r, lay, z, j);
+  cap_and_grays(r, lay, z);
+  tag_roles(r);
+
+  claims(r, z);
+  write_meta(r, f);
   return r;
 }
 

@@ -15,6 +15,10 @@
 #include <cstdio>
 #include <map>
 #include <sstream>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace crp::reduction {
 namespace {
@@ -71,17 +75,27 @@ std::string fmt(double x) {
   return os.str();
 }
 
-void draw(cairo_t* cr, const Reduced& r, double width, double height) {
-  const mpsat::Formula& F = r.encoded;
-  const int n = r.n, m = r.m;
-  mpsat::Embedding emb;
-  if (n > 0) emb = mpsat::embed(F);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-
+// Where everything goes (schematic Fig. 6): x positions of the side exits'
+// stretch, the gadgets' left end and the middle, rows from the bottom up
+// (one row per leg of a variable, then its G/O band and its P band).
+struct Band {
+  double g_top, g_bot, p_top, p_bot;
+};
+struct Schematic {
   // Schematic x: [-W, -w1] and [-w1, 0] get fixed widths (not to scale).
-  const double xl = 90, xg = xl + 380, xm = xg + 200;  // x = -W, -w1, 0
-  auto mirror = [&](double x) { return 2 * xm - x; };
+  double xl = 90, xg = xl + 380, xm = xg + 200;  // x = -W, -w1, 0
+  double bottom = 0, top = 0;
+  std::vector<double> clause_x;                  // per encoded clause
+  std::map<std::pair<int, int>, double> conn_y;  // (var, clause) -> y
+  std::vector<Band> bands;                       // per encoded var (index 0 unused)
+  double mirror(double x) const { return 2 * xm - x; }
+  double y_of(int var, int clause) const {  // 0 for a connection without a row
+    auto it = conn_y.find({var, clause});
+    return it == conn_y.end() ? 0.0 : it->second;
+  }
+};
+
+std::vector<double> clause_columns(const mpsat::Embedding& emb, int m, const Schematic& sc) {
   int max_h_pos = 0, max_h_neg = 0;
   for (int j = 0; j < m; ++j) {
     int& mh = emb.positive[j] ? max_h_pos : max_h_neg;
@@ -93,94 +107,104 @@ void draw(cairo_t* cr, const Reduced& r, double width, double height) {
   for (int j = 0; j < m; ++j)
     for (int k = 0; k < j; ++k)
       if (emb.positive[k] == emb.positive[j] && emb.height[k] == emb.height[j]) column[j] = 1 - column[k];
-  auto clause_x = [&](int j) {
+  std::vector<double> out(m);
+  for (int j = 0; j < m; ++j) {
     const int maxh = emb.positive[j] ? max_h_pos : max_h_neg;
-    const double x = xl + 24 + (maxh - emb.height[j]) * 36.0 + column[j] * 16.0;
-    return emb.positive[j] ? x : mirror(x);
-  };
+    const double x = sc.xl + 24 + (maxh - emb.height[j]) * 36.0 + column[j] * 16.0;
+    out[j] = emb.positive[j] ? x : sc.mirror(x);
+  }
+  return out;
+}
 
-  // Rows from the bottom up.
-  const double bottom = height - 95;
-  double y = bottom - 40;  // grays below
-  std::map<std::pair<int, int>, double> conn_y;  // (var, clause) -> y
-  struct Band {
-    double g_top, g_bot, p_top, p_bot;
-  };
-  std::vector<Band> bands(n + 1);
+Schematic schematic(const mpsat::Embedding& emb, int n, int m, double height) {
+  Schematic sc;
+  sc.clause_x = clause_columns(emb, m, sc);
+  sc.bottom = height - 95;
+  double y = sc.bottom - 40;  // grays below
+  sc.bands.resize(n + 1);
   for (int i = 1; i <= n; ++i) {
     const int k = static_cast<int>(std::max(emb.pos_legs[i].size(), emb.neg_legs[i].size()));
     for (int t = 0; t < k; ++t) {
-      if (t < static_cast<int>(emb.pos_legs[i].size())) conn_y[{i, emb.pos_legs[i][t]}] = y;
-      if (t < static_cast<int>(emb.neg_legs[i].size())) conn_y[{i, emb.neg_legs[i][t]}] = y;
+      if (t < static_cast<int>(emb.pos_legs[i].size())) sc.conn_y[{i, emb.pos_legs[i][t]}] = y;
+      if (t < static_cast<int>(emb.neg_legs[i].size())) sc.conn_y[{i, emb.neg_legs[i][t]}] = y;
       y -= 9;
     }
-    bands[i].g_bot = y - 2;
-    bands[i].g_top = y - 20;
-    bands[i].p_bot = y - 22;
-    bands[i].p_top = y - 32;
+    sc.bands[i].g_bot = y - 2;
+    sc.bands[i].g_top = y - 20;
+    sc.bands[i].p_bot = y - 22;
+    sc.bands[i].p_top = y - 32;
     y -= 42;
   }
-  const double top = y;
+  sc.top = y;
+  return sc;
+}
 
-  // Cap: a black frame around everything, open towards no exit.
+// Cap: a black frame around everything, open towards no exit.
+void paint_cap(cairo_t* cr, const Schematic& sc) {
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 7);
-  cairo_rectangle(cr, xl - 20, top - 18, mirror(xl - 20) - (xl - 20), bottom + 12 - (top - 18));
+  const double x0 = sc.xl - 20;
+  cairo_rectangle(cr, x0, sc.top - 18, sc.mirror(x0) - x0, sc.bottom + 12 - (sc.top - 18));
   cairo_stroke(cr);
-  box(cr, xm - 14, top - 24, xm + 14, top - 10, kBlack);  // inner middle handle
-  text(cr, xm, top - 30, "cap", 12, true);
+  box(cr, sc.xm - 14, sc.top - 24, sc.xm + 14, sc.top - 10, kBlack);  // inner middle handle
+  text(cr, sc.xm, sc.top - 30, "cap", 12, true);
+}
 
-  // Connections.
-  for (int j = 0; j < m; ++j) {
+// The limes and yellows, then the clause bars (with their names) over the
+// connections' outer ends.
+void paint_clauses(cairo_t* cr, const Reduced& r, const mpsat::Embedding& emb, const Schematic& sc) {
+  const mpsat::Formula& F = r.encoded;
+  for (int j = 0; j < r.m; ++j) {
     const bool pos = emb.positive[j];
-    const double cx = clause_x(j);
     for (int l : F.clauses[j]) {
-      const int i = std::abs(l);
-      const double cy = conn_y[{i, j}];
-      const double inner = pos ? xm - 6 : xm + 6;
-      box(cr, cx, cy - 3, inner, cy + 3, pos ? kLime : kYellow);
+      const double cy = sc.y_of(std::abs(l), j);
+      const double inner = pos ? sc.xm - 6 : sc.xm + 6;
+      box(cr, sc.clause_x[j], cy - 3, inner, cy + 3, pos ? kLime : kYellow);
     }
   }
-  // Clause bars (with their names), drawn over the connections' outer ends.
-  for (int j = 0; j < m; ++j) {
+  for (int j = 0; j < r.m; ++j) {
     double lo = 1e9, hi = -1e9;
     for (int l : F.clauses[j]) {
-      lo = std::min(lo, conn_y[{std::abs(l), j}]);
-      hi = std::max(hi, conn_y[{std::abs(l), j}]);
+      lo = std::min(lo, sc.y_of(std::abs(l), j));
+      hi = std::max(hi, sc.y_of(std::abs(l), j));
     }
-    const double cx = clause_x(j);
+    const double cx = sc.clause_x[j];
     box(cr, cx - 7, lo - 8, cx + 7, hi + 8, emb.positive[j] ? kBlue : kCyan);
     text(cr, cx, lo - 12, "c" + std::to_string(r.clause_of[j] + 1), 11, true);
   }
-  // Variable gadgets.
-  for (int i = 1; i <= n; ++i) {
-    const Band& b = bands[i];
+}
+
+void paint_variables(cairo_t* cr, const Reduced& r, const Schematic& sc) {
+  const double xg = sc.xg, xm = sc.xm;
+  for (int i = 1; i <= r.n; ++i) {
+    const Band& b = sc.bands[i];
     box(cr, xg, b.g_top, xm, b.g_bot, kGreen);
-    box(cr, xm, b.g_top, mirror(xg), b.g_bot, kOrange);
-    box(cr, xg, b.p_top, mirror(xg), b.p_bot, kPurple);
+    box(cr, xm, b.g_top, sc.mirror(xg), b.g_bot, kOrange);
+    box(cr, xg, b.p_top, sc.mirror(xg), b.p_bot, kPurple);
     const std::string v = std::to_string(r.var_of[i]);
     text(cr, (xg + xm) / 2, b.g_bot - 5, "G" + v, 11, true);
-    text(cr, (xm + mirror(xg)) / 2, b.g_bot - 5, "O" + v, 11, true);
+    text(cr, (xm + sc.mirror(xg)) / 2, b.g_bot - 5, "O" + v, 11, true);
     text(cr, xg - 28, b.p_bot + 2, "x" + v, 12, true);
   }
-  // Grays and exits.
+}
+
+void paint_grays_and_exits(cairo_t* cr, const Reduced& r, const Schematic& sc) {
+  const double xm = sc.xm, bottom = sc.bottom;
   box(cr, xm - 150, bottom - 22, xm - 30, bottom - 8, kGray);
   box(cr, xm + 30, bottom - 22, xm + 150, bottom - 8, kGray);
-  const double mid_y = (top + bottom) / 2;
+  const double mid_y = (sc.top + bottom) / 2;
   hexagon(cr, xm, bottom + 32, 15, "M");
-  if (r.params.exits == 3) {
-    hexagon(cr, xl - 55, mid_y, 15, "L");
-    hexagon(cr, mirror(xl - 55), mid_y, 15, "R");
-  } else {
-    hexagon(cr, xl - 55, mid_y, 15, "S");
-    hexagon(cr, mirror(xl - 55), mid_y, 15, "S");
-  }
+  const bool three = r.params.exits == 3;
+  hexagon(cr, sc.xl - 55, mid_y, 15, three ? "L" : "S");
+  hexagon(cr, sc.mirror(sc.xl - 55), mid_y, 15, three ? "R" : "S");
+}
 
-  // Dimension marks and notes.
+// Dimension marks, the title with the numbers, and the scale warning.
+void paint_notes(cairo_t* cr, const Reduced& r, const Schematic& sc, double height) {
   cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
   cairo_set_line_width(cr, 1);
-  const double dy = bottom + 60;
-  for (auto [a, b2, label] : {std::tuple{xg, xm, std::string("w1")}, std::tuple{xl, xg, std::string("w2")}}) {
+  const double dy = sc.bottom + 60;
+  for (auto [a, b2, label] : {std::tuple{sc.xg, sc.xm, std::string("w1")}, std::tuple{sc.xl, sc.xg, std::string("w2")}}) {
     cairo_move_to(cr, a, dy);
     cairo_line_to(cr, b2, dy);
     cairo_move_to(cr, a, dy - 4);
@@ -191,8 +215,8 @@ void draw(cairo_t* cr, const Reduced& r, double width, double height) {
     text(cr, (a + b2) / 2, dy - 4, label, 11, true);
   }
   std::string title = "crp reduce: " + std::to_string(r.input.num_vars) + " variables, " +
-                      std::to_string(r.input.clauses.size()) + " clauses (" + std::to_string(n) + " / " +
-                      std::to_string(m) + " encoded), " + std::to_string(r.params.exits) + " exits, " +
+                      std::to_string(r.input.clauses.size()) + " clauses (" + std::to_string(r.n) + " / " +
+                      std::to_string(r.m) + " encoded), " + std::to_string(r.params.exits) + " exits, " +
                       std::to_string(r.instance.objects.size()) + " objects";
   text(cr, 20, 24, title, 14);
   text(cr, 20, 44,
@@ -203,7 +227,19 @@ void draw(cairo_t* cr, const Reduced& r, double width, double height) {
        "Schematic, NOT to scale: the stretch w2 (clauses to gadgets) is drawn shorter than w1 x " + fmt(r.params.w2 / r.params.w1) +
            "; vertical spans are eps-thin in the instance.",
        11);
-  (void)width;
+}
+
+void draw(cairo_t* cr, const Reduced& r, double height) {
+  mpsat::Embedding emb;
+  if (r.n > 0) emb = mpsat::embed(r.encoded);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  const Schematic sc = schematic(emb, r.n, r.m, height);
+  paint_cap(cr, sc);
+  paint_clauses(cr, r, emb, sc);
+  paint_variables(cr, r, sc);
+  paint_grays_and_exits(cr, r, sc);
+  paint_notes(cr, r, sc, height);
 }
 
 }  // namespace
@@ -227,7 +263,7 @@ void render(const Reduced& r, const std::string& path) {
     throw InputError(path + ": cannot create the picture");
   }
   cairo_t* cr = cairo_create(surf);
-  draw(cr, r, width, height);
+  draw(cr, r, height);
   cairo_destroy(cr);
   cairo_surface_flush(surf);
   cairo_status_t st = CAIRO_STATUS_SUCCESS;
