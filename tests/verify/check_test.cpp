@@ -1,4 +1,4 @@
-// Tests of the independent plan checker (verify/src/check.cpp; docs/formats.md
+// Tests of the independent plan checker (verify/check/src/check.cpp; docs/formats.md
 // #checker): valid plans are accepted with their replayed cost; every kind of
 // corruption (wrong cost, option, object, duplicate or missing step, violated
 // requirement, wrong enter/leave, total mismatch, inconsistent status) is

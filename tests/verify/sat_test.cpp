@@ -1,4 +1,4 @@
-// Tests of the CryptoMiniSat ground truth (verify/src/sat.cpp) against an
+// Tests of the CryptoMiniSat ground truth (verify/sat/src/sat.cpp) against an
 // independent brute force: satisfiability on 2500 seeded formulas (2000
 // generated MPSAT formulas and 500 unrestricted random CNFs), every
 // returned model checked, and all-model enumeration compared as sets.

@@ -1,5 +1,5 @@
-// Tests of the scene replay checker (verify/src/scene_*.cpp; issue 5,
-// "Replay checker"; docs/replay-checker.md): its own scene reading agrees
+// Tests of the scene replay checker (verify/scene_check/src/scene_*.cpp;
+// docs/replay-checker.md): its own scene reading agrees
 // with geometry's, the exact motion checks reject what discrete stepping
 // would miss, RRT* converges around one square obstacle to the analytic
 // length, every kind of corrupted scene plan is rejected with the right

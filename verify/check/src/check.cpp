@@ -91,14 +91,21 @@ double cost_value(const json& v, const std::string& path) {
   return x;
 }
 
-CInstance read_instance_doc(const json& d) {
+int exit_ref(const CInstance& ci, const json& x, const std::string& path) {
+  std::string nm = nonempty_string(x, path);
+  auto it = ci.exit_of.find(nm);
+  if (it == ci.exit_of.end()) bad_instance(path, "unknown exit '" + nm + "'");
+  return it->second;
+}
+
+// format, version, name, the exit names and the start exit.
+void read_header_and_exits(const json& d, CInstance& ci) {
   if (!d.is_object()) bad_instance("", std::string("expected a JSON object, got ") + d.type_name());
   const json& f = need(d, "", "format");
   if (f != json("crp-abstract")) bad_instance("format", "expected \"crp-abstract\", got " + f.dump());
   const json& v = need(d, "", "version");
   if (!v.is_number_integer() || v.get<long long>() != 1)
     bad_instance("version", "expected 1, got " + v.dump());
-  CInstance ci;
   if (auto it = d.find("name"); it != d.end() && !it->is_null()) {
     if (!it->is_string()) bad_instance("name", std::string("expected a string, got ") + it->type_name());
     ci.name = it->get<std::string>();
@@ -111,15 +118,13 @@ CInstance read_instance_doc(const json& d) {
       bad_instance(idx("exits", i), "duplicate exit name '" + nm + "'");
     ci.exits.push_back(nm);
   }
-  const std::size_t ne = ci.exits.size();
-  auto exit_ref = [&](const json& x, const std::string& path) {
-    std::string nm = nonempty_string(x, path);
-    auto it = ci.exit_of.find(nm);
-    if (it == ci.exit_of.end()) bad_instance(path, "unknown exit '" + nm + "'");
-    return it->second;
-  };
-  ci.start = exit_ref(need(d, "", "start"), "start");
+  ci.start = exit_ref(ci, need(d, "", "start"), "start");
+}
 
+// exit_travel (required with more than one exit), then its own
+// shortest-path closure (Floyd-Warshall).
+void read_travel(const json& d, CInstance& ci) {
+  const std::size_t ne = ci.exits.size();
   ci.travel.assign(ne, std::vector<double>(ne, 0.0));
   if (auto it = d.find("exit_travel"); it != d.end()) {
     const json& m = *it;
@@ -137,12 +142,35 @@ CInstance read_instance_doc(const json& d) {
   } else if (ne > 1) {
     bad_instance("exit_travel", "missing (required with more than one exit)");
   }
-  // Own shortest-path closure (Floyd-Warshall).
   for (std::size_t k = 0; k < ne; ++k)
     for (std::size_t i = 0; i < ne; ++i)
       for (std::size_t j = 0; j < ne; ++j)
         ci.travel[i][j] = std::min(ci.travel[i][j], ci.travel[i][k] + ci.travel[k][j]);
+}
 
+// Option q of object k: its exits, cost and required objects (by name).
+COption read_option(const CInstance& ci, const json& o, const std::string& q, std::size_t k) {
+  if (!o.is_object()) bad_instance(q, "expected a JSON object");
+  COption co;
+  co.enter = exit_ref(ci, need(o, q, "enter"), q + ".enter");
+  co.leave = exit_ref(ci, need(o, q, "leave"), q + ".leave");
+  co.cost = cost_value(need(o, q, "cost"), q + ".cost");
+  if (auto r = o.find("requires"); r != o.end()) {
+    if (!r->is_array()) bad_instance(q + ".requires", "expected an array of object names");
+    for (std::size_t j = 0; j < r->size(); ++j) {
+      std::string rp = idx(q + ".requires", j);
+      std::string rn = nonempty_string((*r)[j], rp);
+      auto f = ci.object_of.find(rn);
+      if (f == ci.object_of.end()) bad_instance(rp, "unknown object '" + rn + "'");
+      if (f->second == static_cast<int>(k)) bad_instance(rp, "an object cannot require itself");
+      co.req.push_back(f->second);
+    }
+  }
+  return co;
+}
+
+// Every object's name first (options may require any of them), then the options.
+void read_objects(const json& d, CInstance& ci) {
   const json& objs = need(d, "", "objects");
   if (!objs.is_array()) bad_instance("objects", "expected an array");
   for (std::size_t k = 0; k < objs.size(); ++k) {
@@ -158,28 +186,15 @@ CInstance read_instance_doc(const json& d) {
     std::string p = idx("objects", k) + ".options";
     const json& opts = need(objs[k], idx("objects", k), "options");
     if (!opts.is_array() || opts.empty()) bad_instance(p, "expected a non-empty array of options");
-    for (std::size_t i = 0; i < opts.size(); ++i) {
-      std::string q = idx(p, i);
-      const json& o = opts[i];
-      if (!o.is_object()) bad_instance(q, "expected a JSON object");
-      COption co;
-      co.enter = exit_ref(need(o, q, "enter"), q + ".enter");
-      co.leave = exit_ref(need(o, q, "leave"), q + ".leave");
-      co.cost = cost_value(need(o, q, "cost"), q + ".cost");
-      if (auto r = o.find("requires"); r != o.end()) {
-        if (!r->is_array()) bad_instance(q + ".requires", "expected an array of object names");
-        for (std::size_t j = 0; j < r->size(); ++j) {
-          std::string rp = idx(q + ".requires", j);
-          std::string rn = nonempty_string((*r)[j], rp);
-          auto f = ci.object_of.find(rn);
-          if (f == ci.object_of.end()) bad_instance(rp, "unknown object '" + rn + "'");
-          if (f->second == static_cast<int>(k)) bad_instance(rp, "an object cannot require itself");
-          co.req.push_back(f->second);
-        }
-      }
-      ci.options[k].push_back(std::move(co));
-    }
+    for (std::size_t i = 0; i < opts.size(); ++i) ci.options[k].push_back(read_option(ci, opts[i], idx(p, i), k));
   }
+}
+
+CInstance read_instance_doc(const json& d) {
+  CInstance ci;
+  read_header_and_exits(d, ci);
+  read_travel(d, ci);
+  read_objects(d, ci);
   return ci;
 }
 
@@ -220,7 +235,8 @@ const json* optional_number(const json& p, const char* key) {
   return &*it;
 }
 
-double replay(const CInstance& ci, const json& p, std::string& status_out) {
+// format, version and status of the plan.
+std::string read_status(const json& p) {
   if (!p.is_object()) bad_plan("", std::string("expected a JSON object, got ") + p.type_name());
   auto f = p.find("format");
   if (f == p.end()) bad_plan("", "missing required field 'format'");
@@ -234,8 +250,74 @@ double replay(const CInstance& ci, const json& p, std::string& status_out) {
   const std::string status = st->get<std::string>();
   if (status != "optimal" && status != "feasible" && status != "infeasible" && status != "unknown")
     bad_plan("status", "expected optimal, feasible, infeasible or unknown, got \"" + status + "\"");
-  status_out = status;
+  return status;
+}
 
+// The replay state: when each object went (-1: not yet), the robot's exit,
+// the replayed cost so far.
+struct State {
+  std::vector<int> removed_at;
+  int exit = 0;
+  double total = 0.0;
+};
+
+// Step i: its fields (malformed -> Malformed), then its claims against the
+// state (object not yet removed, option in range, its exits, its required
+// objects gone, its cost = travel + option cost).
+void replay_step(const CInstance& ci, const json& s, std::size_t i, State& state) {
+  const std::string sp_i = idx("steps", i);
+  if (!s.is_object()) bad_plan(sp_i, std::string("expected a JSON object, got ") + s.type_name());
+  auto get = [&](const char* key) -> const json& {
+    auto it = s.find(key);
+    if (it == s.end()) bad_plan(sp_i, std::string("missing required field '") + key + "'");
+    return *it;
+  };
+  const json& jo = get("object");
+  const json& jopt = get("option");
+  const json& jen = get("enter");
+  const json& jle = get("leave");
+  const json& jc = get("cost");
+  if (!jo.is_string()) bad_plan(sp_i + ".object", "expected a string");
+  if (!jopt.is_number_integer()) bad_plan(sp_i + ".option", "expected an integer option index");
+  if (!jen.is_string()) bad_plan(sp_i + ".enter", "expected a string");
+  if (!jle.is_string()) bad_plan(sp_i + ".leave", "expected a string");
+  if (!jc.is_number() || !std::isfinite(jc.get<double>())) bad_plan(sp_i + ".cost", "expected a finite number");
+
+  const std::string on = jo.get<std::string>();
+  auto ok = ci.object_of.find(on);
+  if (ok == ci.object_of.end()) throw Invalid{sp_i + ": unknown object '" + on + "'"};
+  const int k = ok->second;
+  if (state.removed_at[k] >= 0)
+    throw Invalid{sp_i + ": object '" + on + "' was already removed at steps[" + std::to_string(state.removed_at[k]) + "]"};
+  const long long oi = jopt.get<long long>();
+  const auto& opts = ci.options[k];
+  if (oi < 0 || oi >= static_cast<long long>(opts.size()))
+    throw Invalid{sp_i + ": option " + std::to_string(oi) + " out of range (object '" + on + "' has " +
+                  std::to_string(opts.size()) + " options)"};
+  const COption& o = opts[oi];
+  if (jen.get<std::string>() != ci.exits[o.enter])
+    throw Invalid{sp_i + ": enter '" + jen.get<std::string>() + "' but option " + std::to_string(oi) +
+                  " of '" + on + "' enters at '" + ci.exits[o.enter] + "'"};
+  if (jle.get<std::string>() != ci.exits[o.leave])
+    throw Invalid{sp_i + ": leave '" + jle.get<std::string>() + "' but option " + std::to_string(oi) +
+                  " of '" + on + "' leaves at '" + ci.exits[o.leave] + "'"};
+  for (int r : o.req)
+    if (state.removed_at[r] < 0)
+      throw Invalid{sp_i + ": option " + std::to_string(oi) + " of '" + on + "' requires '" + ci.objects[r] +
+                    "', which is not yet removed"};
+  const double c = ci.travel[state.exit][o.enter] + o.cost;
+  const double claimed = jc.get<double>();
+  if (!close(c, claimed))
+    throw Invalid{sp_i + ": cost " + fmt_num(claimed) + " but travel " + fmt_num(ci.travel[state.exit][o.enter]) +
+                  " + option cost " + fmt_num(o.cost) + " = " + fmt_num(c)};
+  state.total += c;
+  state.removed_at[k] = static_cast<int>(i);
+  state.exit = o.leave;
+}
+
+double replay(const CInstance& ci, const json& p, std::string& status_out) {
+  const std::string status = read_status(p);
+  status_out = status;
   if (auto in = p.find("instance"); in != p.end() && !in->is_null()) {
     if (!in->is_string()) bad_plan("instance", std::string("expected a string, got ") + in->type_name());
     std::string nm = in->get<std::string>();
@@ -261,63 +343,11 @@ double replay(const CInstance& ci, const json& p, std::string& status_out) {
   }
   if (!cost) throw Invalid{"the plan has steps but no 'cost'"};
 
-  const json& steps = *sp;
-  std::vector<int> removed_at(ci.objects.size(), -1);
-  int exit = ci.start;
-  double total = 0.0;
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const std::string sp_i = idx("steps", i);
-    const json& s = steps[i];
-    if (!s.is_object()) bad_plan(sp_i, std::string("expected a JSON object, got ") + s.type_name());
-    auto get = [&](const char* key) -> const json& {
-      auto it = s.find(key);
-      if (it == s.end()) bad_plan(sp_i, std::string("missing required field '") + key + "'");
-      return *it;
-    };
-    const json& jo = get("object");
-    const json& jopt = get("option");
-    const json& jen = get("enter");
-    const json& jle = get("leave");
-    const json& jc = get("cost");
-    if (!jo.is_string()) bad_plan(sp_i + ".object", "expected a string");
-    if (!jopt.is_number_integer()) bad_plan(sp_i + ".option", "expected an integer option index");
-    if (!jen.is_string()) bad_plan(sp_i + ".enter", "expected a string");
-    if (!jle.is_string()) bad_plan(sp_i + ".leave", "expected a string");
-    if (!jc.is_number() || !std::isfinite(jc.get<double>())) bad_plan(sp_i + ".cost", "expected a finite number");
-
-    const std::string on = jo.get<std::string>();
-    auto ok = ci.object_of.find(on);
-    if (ok == ci.object_of.end()) throw Invalid{sp_i + ": unknown object '" + on + "'"};
-    const int k = ok->second;
-    if (removed_at[k] >= 0)
-      throw Invalid{sp_i + ": object '" + on + "' was already removed at steps[" + std::to_string(removed_at[k]) + "]"};
-    const long long oi = jopt.get<long long>();
-    const auto& opts = ci.options[k];
-    if (oi < 0 || oi >= static_cast<long long>(opts.size()))
-      throw Invalid{sp_i + ": option " + std::to_string(oi) + " out of range (object '" + on + "' has " +
-                    std::to_string(opts.size()) + " options)"};
-    const COption& o = opts[oi];
-    if (jen.get<std::string>() != ci.exits[o.enter])
-      throw Invalid{sp_i + ": enter '" + jen.get<std::string>() + "' but option " + std::to_string(oi) +
-                    " of '" + on + "' enters at '" + ci.exits[o.enter] + "'"};
-    if (jle.get<std::string>() != ci.exits[o.leave])
-      throw Invalid{sp_i + ": leave '" + jle.get<std::string>() + "' but option " + std::to_string(oi) +
-                    " of '" + on + "' leaves at '" + ci.exits[o.leave] + "'"};
-    for (int r : o.req)
-      if (removed_at[r] < 0)
-        throw Invalid{sp_i + ": option " + std::to_string(oi) + " of '" + on + "' requires '" + ci.objects[r] +
-                      "', which is not yet removed"};
-    const double c = ci.travel[exit][o.enter] + o.cost;
-    const double claimed = jc.get<double>();
-    if (!close(c, claimed))
-      throw Invalid{sp_i + ": cost " + fmt_num(claimed) + " but travel " + fmt_num(ci.travel[exit][o.enter]) +
-                    " + option cost " + fmt_num(o.cost) + " = " + fmt_num(c)};
-    total += c;
-    removed_at[k] = static_cast<int>(i);
-    exit = o.leave;
-  }
+  State state{std::vector<int>(ci.objects.size(), -1), ci.start, 0.0};
+  for (std::size_t i = 0; i < sp->size(); ++i) replay_step(ci, (*sp)[i], i, state);
+  const double total = state.total;
   for (std::size_t k = 0; k < ci.objects.size(); ++k)
-    if (removed_at[k] < 0) throw Invalid{"object '" + ci.objects[k] + "' is never removed"};
+    if (state.removed_at[k] < 0) throw Invalid{"object '" + ci.objects[k] + "' is never removed"};
   const double claimed_total = cost->get<double>();
   if (!close(total, claimed_total))
     throw Invalid{"total cost " + fmt_num(claimed_total) + " but the steps sum to " + fmt_num(total)};

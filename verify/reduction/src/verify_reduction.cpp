@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -94,15 +96,193 @@ std::string outcome_name(Outcome o) {
   return "?";
 }
 
+namespace {
+
+// Why a check stopped before the end: a failed claim (with the plan that
+// shows it, if any) or an unknown outcome (the exact solver gave up).
+struct Stop {
+  Outcome outcome = Outcome::fail;
+  std::string claim, message;
+  std::optional<std::vector<Step>> plan;
+};
+using Verdict = std::optional<Stop>;
+
+Verdict failed(const std::string& claim, const std::string& msg, const std::vector<Step>* plan = nullptr) {
+  Stop s{Outcome::fail, claim, msg, std::nullopt};
+  if (plan) s.plan = *plan;
+  return s;
+}
+
+// Everything the claims of one formula read, and the plans found so far
+// (each later decoded by the backward certificate).
+struct Claims {
+  const mpsat::Formula& f;
+  const Options& opt;
+  const Reduced& r;
+  FormulaCheck& c;
+  double T = 0, tol = 0;           // the threshold and the comparison tolerance
+  std::string text;                // the reduced instance as crp-abstract text
+  Instance back;                   // ... and read back
+  std::unique_ptr<AbstractProblem> prob;
+  SolverChoice ch;
+  RunOptions ro;
+  std::vector<std::pair<std::string, std::vector<Step>>> plans;  // (who, plan)
+  std::vector<Step> witness;       // a plan <= T whose cap state decodes wrongly
+  std::string bad_decode;          // ... and why
+};
+
+// 1. The reduced instance is a valid crp-abstract file with its meta keys.
+Verdict check_valid(Claims& k) {
+  try {
+    k.back = parse_instance_text(k.text, "reduced instance");
+  } catch (const InputError& e) {
+    return failed("valid", e.what());
+  }
+  for (const char* key : {"vars", "clauses", "w1", "w2", "eps", "bound", "threshold", "unsat_gap"})
+    if (!k.back.meta.contains(key) || !k.back.meta[key].is_number())
+      return failed("valid", std::string("meta.") + key + " is missing or not a number");
+  return std::nullopt;
+}
+
+// 2. Ground truth (CryptoMiniSat) and the exact optimum of --solver, whose
+// plan must cost what it reports.
+Verdict exact_optimum(Claims& k) {
+  FormulaCheck& c = k.c;
+  const sat::Answer ans = sat::solve(k.f.num_vars, k.f.clauses);
+  c.sat = ans.satisfiable;
+  k.ch = parse_solver_spec(k.opt.solver);
+  if (!k.ch.info->exact) throw UsageError("verify reduction: solver '" + k.opt.solver + "' is not exact");
+  k.ro.seed = k.opt.seed;
+  k.ro.limits = k.opt.limits;
+  k.prob = std::make_unique<AbstractProblem>(k.back);
+  Result res = solve(*k.prob, k.ch, k.ro);
+  c.expanded += res.expanded;
+  if (res.status == Status::infeasible) return failed("valid", "the exact solver says the instance is infeasible");
+  if (res.status != Status::optimal)
+    return Stop{Outcome::unknown, "",
+                k.opt.solver + " stopped (" +
+                    (res.stop_reason.empty() ? std::string(status_name(res.status)) : res.stop_reason) + ") at " +
+                    std::to_string(res.expanded) + " expansions",
+                std::nullopt};
+  c.opt = res.cost;
+  k.plans.push_back({k.opt.solver, res.steps});
+  if (std::fabs(plan_cost(*k.prob, res.steps) - res.cost) > k.tol)
+    return failed("solvers", k.opt.solver + " reports cost " + num(res.cost) + " for a plan that costs " +
+                                 num(plan_cost(*k.prob, res.steps)), &res.steps);
+  return std::nullopt;
+}
+
+// The exhaustive plan space on small instances: the optimum again, and
+// every cap state on a plan <= T decoded (a wrong one is kept for step 5).
+Verdict plan_space_optimum(Claims& k) {
+  FormulaCheck& c = k.c;
+  if (c.objects > k.opt.allplans_max_objects) return std::nullopt;
+  c.allplans = true;
+  const PlanSpace ps = plan_space(
+      k.back, k.r.cap, k.T,
+      [&](std::uint32_t before, double cost) {
+        std::vector<bool> set(c.objects);
+        for (int q = 0; q < c.objects; ++q) set[q] = before >> q & 1u;
+        const auto d = reduction::decode_set(k.r, set);
+        ++c.plans_decoded;
+        if (reduction::satisfies(k.f, d.assignment)) return true;
+        k.bad_decode = "a plan of cost " + num(cost) + " <= T = " + num(k.T) + " decodes to [" +
+                       assignment_text(d.assignment) + "], which does not satisfy the formula";
+        return false;
+      },
+      &k.witness);
+  if (std::fabs(ps.opt - c.opt) > k.tol)
+    return failed("solvers", k.opt.solver + " optimum " + num(c.opt) + " but the exhaustive plan space gives " +
+                                 num(ps.opt), &k.plans.front().second);
+  return std::nullopt;
+}
+
+// The optimum from dp (--dp-max) and from --solver on shuffled copies.
+Verdict other_optima(Claims& k) {
+  FormulaCheck& c = k.c;
+  const std::vector<Step>& first = k.plans.front().second;
+  if (k.opt.dp_max_objects > 0 && c.objects <= k.opt.dp_max_objects && k.opt.solver != "dp") {
+    const Result d = solve(*k.prob, parse_solver_spec("dp"), k.ro);
+    c.expanded += d.expanded;
+    if (d.status == Status::optimal) {
+      if (std::fabs(d.cost - c.opt) > k.tol)
+        return failed("solvers", k.opt.solver + " optimum " + num(c.opt) + " but dp gives " + num(d.cost), &first);
+      k.plans.push_back({"dp", d.steps});
+    }
+  }
+  std::mt19937_64 rng(k.opt.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(c.objects));
+  for (int p = 0; p < k.opt.permutations; ++p) {
+    const Result s = solve_shuffled(k.back, k.ch, k.ro, rng);
+    c.expanded += s.expanded;
+    if (s.status != Status::optimal) continue;
+    if (std::fabs(s.cost - c.opt) > k.tol)
+      return failed("solvers", k.opt.solver + " optimum " + num(c.opt) + " but on a shuffled copy " + num(s.cost),
+                    &s.steps);
+    k.plans.push_back({k.opt.solver + "-shuffled", s.steps});
+  }
+  return std::nullopt;
+}
+
+// 3. Theorem 1 (SAT <=> OPT <= T), the UNSAT gap, and Lemma 1's bound.
+Verdict theorem1(const Claims& k) {
+  const FormulaCheck& c = k.c;
+  const std::vector<Step>& first = k.plans.front().second;
+  const bool within = c.opt <= k.T + k.tol;
+  if (within != c.sat)
+    return failed("threshold",
+                  std::string("CryptoMiniSat says ") + (c.sat ? "SAT" : "UNSAT") + " but OPT = " + num(c.opt) +
+                      (within ? " <= " : " > ") + "T = " + num(k.T),
+                  &first);
+  if (!c.sat && c.opt < k.T + k.r.unsat_gap - k.tol)
+    return failed("gap", "UNSAT and OPT = " + num(c.opt) + " < T + unsat_gap = " + num(k.T + k.r.unsat_gap), &first);
+  if (c.sat && k.r.m > 0 && c.opt < k.r.bound - k.tol)
+    return failed("lemma1", "SAT and OPT = " + num(c.opt) + " < the Lemma 1 bound " + num(k.r.bound), &first);
+  return std::nullopt;
+}
+
+// 4. Forward certificates (Lemma 1's plan per model, up to --models),
+// replayed by the independent checker, each within T.
+Verdict forward_certificates(Claims& k) {
+  if (!k.c.sat) return std::nullopt;
+  auto models = sat::all_models(k.f.num_vars, k.f.clauses, static_cast<std::size_t>(std::max(1, k.opt.forward_max_models)));
+  for (const auto& a : models) {
+    const auto steps = reduction::forward_plan(k.r, a);
+    const std::string ptxt = reduction::plan_json_text(k.r, steps, "reduction-forward");
+    const check::Verdict v = check::check_plan_text(k.text, ptxt);
+    ++k.c.models_checked;
+    if (!v.valid)
+      return failed("forward", "the forward plan of [" + assignment_text(a) + "] is rejected: " + v.message, &steps);
+    if (v.cost > k.T + k.tol)
+      return failed("forward", "the forward plan of [" + assignment_text(a) + "] costs " + num(v.cost) + " > T = " + num(k.T),
+                    &steps);
+    k.plans.push_back({"forward", steps});
+  }
+  return std::nullopt;
+}
+
+// 5. Backward certificates (proof of Theorem 1): every plan found with
+// cost <= T decodes to a model, and so does every cap state of the plan space.
+Verdict backward_certificates(Claims& k) {
+  for (const auto& [who, steps] : k.plans) {
+    if (plan_sum(steps) > k.T + k.tol) continue;
+    const auto d = reduction::decode(k.r, steps);
+    ++k.c.plans_decoded;
+    if (!reduction::satisfies(k.f, d.assignment))
+      return failed("backward", "a plan of " + who + " costing " + num(plan_sum(steps)) + " <= T decodes to [" +
+                                    assignment_text(d.assignment) + "], which does not satisfy the formula",
+                    &steps);
+  }
+  if (!k.bad_decode.empty()) return failed("backward", k.bad_decode, &k.witness);
+  return std::nullopt;
+}
+
+}  // namespace
+
 FormulaCheck check_formula(const mpsat::Formula& f, const Options& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   FormulaCheck c;
   c.vars = f.num_vars;
   c.clauses = static_cast<int>(f.clauses.size());
-  auto done = [&]() -> FormulaCheck& {
-    c.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return c;
-  };
   const Reduced r = reduction::reduce(f, opt.params);
   c.objects = static_cast<int>(r.instance.objects.size());
   c.gadget_vars = r.n;
@@ -110,137 +290,27 @@ FormulaCheck check_formula(const mpsat::Formula& f, const Options& opt) {
   c.bound = r.bound;
   c.threshold = r.threshold;
   c.unsat_gap = r.unsat_gap;
-  const double T = r.threshold;
-  const double tol = 1e-9 * std::max(1.0, std::fabs(T));
-  const std::string text = instance_to_json(r.instance).dump();
-  c.instance_json = text;
-  auto fail = [&](const std::string& claim, const std::string& msg, const std::vector<Step>* plan) -> FormulaCheck& {
-    c.outcome = Outcome::fail;
-    c.claim = claim;
-    c.message = msg;
-    if (plan) c.bad_plan_json = reduction::plan_json_text(r, *plan, "verify-witness");
-    return done();
-  };
+  Claims k{f, opt, r, c};
+  k.T = r.threshold;
+  k.tol = 1e-9 * std::max(1.0, std::fabs(k.T));
+  k.text = instance_to_json(r.instance).dump();
+  c.instance_json = k.text;
 
-  // 1. The reduced instance is a valid crp-abstract file with its meta keys.
-  Instance back;
-  try {
-    back = parse_instance_text(text, "reduced instance");
-  } catch (const InputError& e) {
-    return fail("valid", e.what(), nullptr);
+  Verdict v = check_valid(k);
+  if (!v) v = exact_optimum(k);
+  if (!v) v = plan_space_optimum(k);
+  if (!v) v = other_optima(k);
+  if (!v) v = theorem1(k);
+  if (!v) v = forward_certificates(k);
+  if (!v) v = backward_certificates(k);
+  if (v) {
+    c.outcome = v->outcome;
+    c.claim = v->claim;
+    c.message = v->message;
+    if (v->plan) c.bad_plan_json = reduction::plan_json_text(r, *v->plan, "verify-witness");
   }
-  for (const char* key : {"vars", "clauses", "w1", "w2", "eps", "bound", "threshold", "unsat_gap"})
-    if (!back.meta.contains(key) || !back.meta[key].is_number())
-      return fail("valid", std::string("meta.") + key + " is missing or not a number", nullptr);
-
-  // 2. Ground truth and exact optimum.
-  const sat::Answer ans = sat::solve(f.num_vars, f.clauses);
-  c.sat = ans.satisfiable;
-  const SolverChoice ch = parse_solver_spec(opt.solver);
-  if (!ch.info->exact) throw UsageError("verify reduction: solver '" + opt.solver + "' is not exact");
-  RunOptions ro;
-  ro.seed = opt.seed;
-  ro.limits = opt.limits;
-  AbstractProblem prob(back);
-  Result res = solve(prob, ch, ro);
-  c.expanded += res.expanded;
-  if (res.status == Status::infeasible) return fail("valid", "the exact solver says the instance is infeasible", nullptr);
-  if (res.status != Status::optimal) {
-    c.outcome = Outcome::unknown;
-    c.message = opt.solver + " stopped (" + (res.stop_reason.empty() ? std::string(status_name(res.status)) : res.stop_reason) +
-                ") at " + std::to_string(res.expanded) + " expansions";
-    return done();
-  }
-  c.opt = res.cost;
-  std::vector<std::pair<std::string, std::vector<Step>>> plans;
-  plans.push_back({opt.solver, res.steps});
-  if (std::fabs(plan_cost(prob, res.steps) - res.cost) > tol)
-    return fail("solvers", opt.solver + " reports cost " + num(res.cost) + " for a plan that costs " +
-                               num(plan_cost(prob, res.steps)), &res.steps);
-
-  // Exhaustive plan space on small instances: OPT, and every plan <= T.
-  std::vector<Step> witness;
-  std::string bad_decode;
-  if (c.objects <= opt.allplans_max_objects) {
-    c.allplans = true;
-    const PlanSpace ps = plan_space(
-        back, r.cap, T,
-        [&](std::uint32_t before, double cost) {
-          std::vector<bool> set(c.objects);
-          for (int k = 0; k < c.objects; ++k) set[k] = before >> k & 1u;
-          const auto d = reduction::decode_set(r, set);
-          ++c.plans_decoded;
-          if (reduction::satisfies(f, d.assignment)) return true;
-          bad_decode = "a plan of cost " + num(cost) + " <= T = " + num(T) + " decodes to [" +
-                       assignment_text(d.assignment) + "], which does not satisfy the formula";
-          return false;
-        },
-        &witness);
-    if (std::fabs(ps.opt - c.opt) > tol)
-      return fail("solvers", opt.solver + " optimum " + num(c.opt) + " but the exhaustive plan space gives " +
-                                 num(ps.opt), &res.steps);
-  }
-  if (opt.dp_max_objects > 0 && c.objects <= opt.dp_max_objects && opt.solver != "dp") {
-    const Result d = solve(prob, parse_solver_spec("dp"), ro);
-    c.expanded += d.expanded;
-    if (d.status == Status::optimal) {
-      if (std::fabs(d.cost - c.opt) > tol)
-        return fail("solvers", opt.solver + " optimum " + num(c.opt) + " but dp gives " + num(d.cost), &res.steps);
-      plans.push_back({"dp", d.steps});
-    }
-  }
-  std::mt19937_64 rng(opt.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(c.objects));
-  for (int p = 0; p < opt.permutations; ++p) {
-    const Result s = solve_shuffled(back, ch, ro, rng);
-    c.expanded += s.expanded;
-    if (s.status != Status::optimal) continue;
-    if (std::fabs(s.cost - c.opt) > tol)
-      return fail("solvers", opt.solver + " optimum " + num(c.opt) + " but on a shuffled copy " + num(s.cost),
-                  &s.steps);
-    plans.push_back({opt.solver + "-shuffled", s.steps});
-  }
-
-  // 3. Theorem 1 / Lemma 1 claims.
-  const bool within = c.opt <= T + tol;
-  if (within != c.sat)
-    return fail("threshold",
-                std::string("CryptoMiniSat says ") + (c.sat ? "SAT" : "UNSAT") + " but OPT = " + num(c.opt) +
-                    (within ? " <= " : " > ") + "T = " + num(T),
-                &res.steps);
-  if (!c.sat && c.opt < T + r.unsat_gap - tol)
-    return fail("gap", "UNSAT and OPT = " + num(c.opt) + " < T + unsat_gap = " + num(T + r.unsat_gap), &res.steps);
-  if (c.sat && r.m > 0 && c.opt < r.bound - tol)
-    return fail("lemma1", "SAT and OPT = " + num(c.opt) + " < the Lemma 1 bound " + num(r.bound), &res.steps);
-
-  // 4. Forward certificates, replayed by the independent checker.
-  if (c.sat) {
-    auto models = sat::all_models(f.num_vars, f.clauses, static_cast<std::size_t>(std::max(1, opt.forward_max_models)));
-    for (const auto& a : models) {
-      const auto steps = reduction::forward_plan(r, a);
-      const std::string ptxt = reduction::plan_json_text(r, steps, "reduction-forward");
-      const check::Verdict v = check::check_plan_text(text, ptxt);
-      ++c.models_checked;
-      if (!v.valid)
-        return fail("forward", "the forward plan of [" + assignment_text(a) + "] is rejected: " + v.message, &steps);
-      if (v.cost > T + tol)
-        return fail("forward", "the forward plan of [" + assignment_text(a) + "] costs " + num(v.cost) + " > T = " + num(T),
-                    &steps);
-      plans.push_back({"forward", steps});
-    }
-  }
-
-  // 5. Backward certificates: every plan found with cost <= T decodes to a model.
-  for (const auto& [who, steps] : plans) {
-    if (plan_sum(steps) > T + tol) continue;
-    const auto d = reduction::decode(r, steps);
-    ++c.plans_decoded;
-    if (!reduction::satisfies(f, d.assignment))
-      return fail("backward", "a plan of " + who + " costing " + num(plan_sum(steps)) + " <= T decodes to [" +
-                                  assignment_text(d.assignment) + "], which does not satisfy the formula",
-                  &steps);
-  }
-  if (!bad_decode.empty()) return fail("backward", bad_decode, &witness);
-  return done();
+  c.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return c;
 }
 
 // ------------------------------------------------------------- shrink ---

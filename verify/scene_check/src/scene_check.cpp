@@ -1,8 +1,8 @@
-// The scene replay checker (issue 5, "Replay checker"; paper Section 3.2):
-// replays a crp-plan of a crp-scene from the two file texts, checks each
-// step's grasp, base pose, claimed paths and costs with its own geometry
-// (scene_geom, scene_read), then re-plans both legs with OMPL RRT*
-// (scene_rrt) and compares. Cost model (shared spec crp-abstract.md): a step
+// The scene replay checker (docs/replay-checker.md; paper Section 3.2):
+// replays a crp-plan of a crp-scene from the two file texts in stages:
+// read (scene_read), per-step replay (order and travel, grasp, fingers,
+// base, claimed paths and costs, with its own geometry, scene_geom), RRT*
+// re-planning of both legs (scene_rrt), then the totals and the timing. Cost model (shared spec crp-abstract.md): a step
 // costs travel*(robot exit, enter) + length(path_in) + length(path_out), the
 // plan costs the sum of its steps.
 #include <crp/scene_check.hpp>
@@ -101,9 +101,10 @@ struct StepInput {
   std::vector<P> in, out;
 };
 
-// Grasp and base-pose feasibility in the state `removed` (docs/scene.md,
-// pipeline steps 3 and 4), checked with the true disc radius r.
-void check_grasp(const SScene& s, const std::vector<bool>& removed, const StepInput& st, const World& w, double r) {
+// Grasp feasibility (docs/scene.md, pipeline step 3): both contacts on the
+// object's boundary, within gripper.max_opening, with antiparallel contact
+// normals and the fingers closing along the contact line.
+void check_contacts(const SScene& s, const StepInput& st) {
   const SObject& ob = s.objects[st.k];
   const double tol = 1e-6 * s.scale;
   for (int f = 0; f < 2; ++f)
@@ -129,19 +130,33 @@ void check_grasp(const SScene& s, const std::vector<bool>& removed, const StepIn
   if (!along)
     throw StepFail{"grasp closing direction (contact 0 -> contact 1) is not within planner.antipodal_tolerance " +
                    num(s.antipodal_tolerance_deg) + " degrees of the contact normals"};
+}
+
+// Is fp a gripper.finger rectangle (sides finger_width and finger_depth)?
+bool finger_rectangle(const SScene& s, const Poly& fp) {
+  bool rect = fp.size() == 4;
+  for (std::size_t i = 0; rect && i < 4; ++i) {
+    const double side = dist(fp[i], fp[(i + 1) % 4]);
+    const double want = (i % 2 == 0) == (std::abs(dist(fp[0], fp[1]) - s.finger_width) <= 1e-6 * s.finger_width)
+                            ? s.finger_width
+                            : s.finger_depth;
+    rect = std::abs(side - want) <= 1e-6 * want;
+  }
+  return rect;
+}
+
+// The two fingers in the state `removed` (docs/scene.md, pipeline step 3):
+// gripper.finger rectangles touching their contacts, inside the workspace,
+// overlapping neither the grasped object, nor an obstacle, nor an object
+// still present at the same level or above.
+void check_fingers(const SScene& s, const std::vector<bool>& removed, const StepInput& st) {
+  const SObject& ob = s.objects[st.k];
+  const double tol = 1e-6 * s.scale;
   const double farea = s.finger_width * s.finger_depth;
   for (int f = 0; f < 2; ++f) {
     const Poly fp = ccw(st.fingers[f]);
     const std::string nm = "finger " + std::to_string(f);
-    bool rect = fp.size() == 4;
-    for (std::size_t i = 0; rect && i < 4; ++i) {
-      const double side = dist(fp[i], fp[(i + 1) % 4]);
-      const double want = (i % 2 == 0) == (std::abs(dist(fp[0], fp[1]) - s.finger_width) <= 1e-6 * s.finger_width)
-                              ? s.finger_width
-                              : s.finger_depth;
-      rect = std::abs(side - want) <= 1e-6 * want;
-    }
-    if (!rect || std::abs(signed_area(fp) - farea) > 1e-6 * farea)
+    if (!finger_rectangle(s, fp) || std::abs(signed_area(fp) - farea) > 1e-6 * farea)
       throw StepFail{nm + " is not a gripper.finger rectangle " + num(s.finger_width) + " x " + num(s.finger_depth) +
                      " (area " + num(std::abs(signed_area(fp))) + ")"};
     if (dist_point_boundary(st.contacts[f], fp) > tol) throw StepFail{nm + " does not touch its contact " + fmt(st.contacts[f])};
@@ -157,6 +172,11 @@ void check_grasp(const SScene& s, const std::vector<bool>& removed, const StepIn
                        std::to_string(s.objects[j].level) + " >= " + std::to_string(ob.level) + ")"};
     }
   }
+}
+
+// No object still present at a higher level lies on the grasped one.
+void check_uncovered(const SScene& s, const std::vector<bool>& removed, const StepInput& st) {
+  const SObject& ob = s.objects[st.k];
   const double oarea = std::abs(signed_area(ob.shape));
   for (std::size_t j = 0; j < s.objects.size(); ++j) {
     if (static_cast<int>(j) == st.k || removed[j] || s.objects[j].level <= ob.level) continue;
@@ -164,6 +184,12 @@ void check_grasp(const SScene& s, const std::vector<bool>& removed, const StepIn
       throw StepFail{"object '" + s.objects[j].name + "' (level " + std::to_string(s.objects[j].level) +
                      ", not removed) lies on top of it"};
   }
+}
+
+// Base-pose feasibility (docs/scene.md, pipeline step 4), with the true
+// disc radius r: at gripper.reach from the grasp centre, in the room, and
+// the disc there collision-free.
+void check_base(const SScene& s, const StepInput& st, const World& w, double r) {
   const P centre = 0.5 * (st.contacts[0] + st.contacts[1]);
   const double d = dist(st.base, centre);
   if (std::abs(d - s.reach) > 1e-6 * s.reach)
@@ -231,29 +257,41 @@ StepInput read_step(const SScene& s, const json& js, const std::string& p) {
   return st;
 }
 
-Report run(const std::string& scene_text, const std::string& plan_text, const Options& opt) {
-  Report rep;
-  rep.options = opt;
-  rep.seed = opt.seed;
-  json sdoc, pdoc;
+// ---------------------------------------------------------------- read ---
+
+struct Inputs {
+  SScene scene;
+  json plan;
+};
+
+// Both documents parsed, the scene read by scene_read.cpp; anything it
+// cannot read is Unreadable (exit 3).
+Inputs read_inputs(const std::string& scene_text, const std::string& plan_text, const Options& opt) {
+  json sdoc;
+  Inputs in;
   try {
     sdoc = json::parse(scene_text);
   } catch (const json::parse_error& e) {
     throw Unreadable{std::string("scene: not valid JSON: ") + e.what()};
   }
   try {
-    pdoc = json::parse(plan_text);
+    in.plan = json::parse(plan_text);
   } catch (const json::parse_error& e) {
     throw Unreadable{std::string("plan: not valid JSON: ") + e.what()};
   }
-  SScene s;
   try {
-    s = read_scene_json(sdoc);
+    in.scene = read_scene_json(sdoc);
   } catch (const InputError& e) {
     throw Unreadable{e.what()};
   }
-  if (opt.footprint && !s.footprint)
+  if (opt.footprint && !in.scene.footprint)
     throw Unreadable{"scene: robot.footprint: missing, and --footprint plans the rectangular footprint"};
+  return in;
+}
+
+// The plan's top level (docs/formats.md, crp-plan): format, status, steps,
+// cost. Returns false when there is nothing to replay (rep.message says why).
+bool read_plan_header(const json& pdoc, Report& rep) {
   if (!pdoc.is_object()) unreadable("(document)", "a crp-plan must be a JSON object");
   if (!pdoc.contains("format") || pdoc["format"] != "crp-plan") unreadable("format", "expected \"crp-plan\"");
   if (!pdoc.contains("status") || !pdoc["status"].is_string()) unreadable("status", "missing or not a string");
@@ -263,154 +301,222 @@ Report run(const std::string& scene_text, const std::string& plan_text, const Op
   if (!pdoc.contains("steps")) {
     rep.message = "plan has status '" + status +
                   "' and no steps: the scene checker replays steps and cannot confirm a claim of infeasibility";
-    return rep;
+    return false;
   }
   if (!pdoc["steps"].is_array()) unreadable("steps", "must be an array");
   if (status != "optimal" && status != "feasible") {
     rep.message = "a plan with steps must have status optimal or feasible, not '" + status + "'";
-    return rep;
+    return false;
   }
   if (!pdoc.contains("cost") || !pdoc["cost"].is_number()) unreadable("cost", "a plan with steps needs a numeric 'cost'");
   rep.claimed_total = pdoc["cost"].get<double>();
+  return true;
+}
 
-  const double r = s.disc_radius();
-  const double rp = r / std::cos(std::numbers::pi / s.disc_sides);
-  rep.radius = r;
-  rep.rrt_radius = rp;
-  const double tol = 1e-6 * s.scale;
-  std::vector<bool> removed(s.objects.size(), false);
-  int cur = s.start;
+// ------------------------------------------------------------- replay ---
+
+// The replay state (paper Section 3.2: the robot's exit and the removed
+// set) and what every stage of a step reads.
+struct Replay {
+  const SScene& s;
+  const Options& opt;
+  Report& rep;
+  double r = 0, r_prime = 0, tol = 0;  // disc radius r, RRT*'s r', point tolerance
+  std::vector<bool> removed;
+  int cur = 0;
   double step_sum = 0;
-  auto fail = [&](StepRow& row, const std::string& msg) {
+
+  Replay(const SScene& scene, const Options& o, Report& report) : s(scene), opt(o), rep(report) {
+    r = s.disc_radius();
+    r_prime = r / std::cos(std::numbers::pi / s.disc_sides);
+    rep.radius = r;
+    rep.rrt_radius = r_prime;
+    tol = 1e-6 * s.scale;
+    removed.assign(s.objects.size(), false);
+    cur = s.start;
+  }
+  // Marks the row failed; the first failure of the plan becomes its message.
+  void fail(StepRow& row, const std::string& msg) {
     row.status = "FAIL";
     if (row.message.empty()) row.message = msg;
     if (rep.message.empty()) rep.message = "steps[" + std::to_string(row.index) + "] (object '" + row.object + "'): " + msg;
-  };
-
-  const json& steps = pdoc["steps"];
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const std::string p = "steps[" + std::to_string(i) + "]";
-    StepRow row;
-    row.index = static_cast<int>(i);
-    if (steps[i].is_object() && steps[i].contains("object") && steps[i]["object"].is_string())
-      row.object = steps[i]["object"].get<std::string>();
-    StepInput st;
-    try {
-      st = read_step(s, steps[i], p);
-    } catch (const StepFail& f) {
-      fail(row, f.msg);
-      rep.steps.push_back(row);
-      break;  // the state after an unreadable step is unknown: stop the replay
-    }
-    row.enter = s.exits[st.enter].name;
-    row.leave = s.exits[st.leave].name;
-    row.claimed_cost = st.cost;
-    step_sum += st.cost;
-    row.travel = s.travel[cur][st.enter];
-    row.claimed_paths = st.cost - row.travel;
-    row.replay_length = polyline_length(st.in) + polyline_length(st.out);
-    const World w = make_world(s, removed);  // the carried object stays an obstacle on both legs
-    try {
-      if (removed[st.k]) throw StepFail{"object '" + row.object + "' was already removed"};
-      check_grasp(s, removed, st, w, r);
-      check_polyline(w, st.in, s.exits[st.enter].mid(), st.base, "path_in", "the midpoint of exit '" + row.enter + "'",
-                     "the base", r, tol);
-      check_polyline(w, st.out, st.base, s.exits[st.leave].mid(), "path_out", "the base",
-                     "the midpoint of exit '" + row.leave + "'", r, tol);
-      if (std::abs(row.claimed_paths - row.replay_length) > kCostRel * std::max(1.0, std::abs(st.cost)))
-        throw StepFail{"cost " + num(st.cost) + " is not travel " + num(row.travel) + " + path length " +
-                       num(row.replay_length) + " = " + num(row.travel + row.replay_length)};
-    } catch (const StepFail& f) {
-      fail(row, f.msg);
-    }
-    if (opt.replan && row.status != "FAIL") {
-      const P a = s.exits[st.enter].mid(), b = s.exits[st.leave].mid();
-      // RRT* uses r' so that its free space lies inside the visibility
-      // planner's (grown by the circumscribing polygon); an endpoint closer
-      // than r' to an obstacle forces the radius down to its clearance.
-      const double r_in = std::min({rp, clearance(w, a), clearance(w, st.base)});
-      const double r_out = std::min({rp, clearance(w, st.base), clearance(w, b)});
-      row.rrt_radius = std::min(r_in, r_out);
-      row.radius_reduced = row.rrt_radius < rp * (1 - 1e-12);
-      seed_ompl(leg_seed(opt.seed, row.index, 0));
-      LegResult lin = plan_disc(w, a, st.base, r_in, opt.rrt_iterations);
-      seed_ompl(leg_seed(opt.seed, row.index, 1));
-      LegResult lout = plan_disc(w, st.base, b, r_out, opt.rrt_iterations);
-      row.rrt_iterations = lin.iterations + lout.iterations;
-      if (!lin.found || !lout.found) {
-        fail(row, "RRT* (disc radius " + num(row.rrt_radius) + ") found no " + (lin.found ? "path_out" : "path_in") +
-                      " where the claimed path exists: " + (lin.found ? lout.note : lin.note) +
-                      " (planner failure, or raise --rrt-iterations)");
-      } else {
-        for (P q : lin.path) row.rrt_path_in.push_back({q.x, q.y});
-        for (P q : lout.path) row.rrt_path_out.push_back({q.x, q.y});
-        row.rrt_in = lin.length;
-        row.rrt_out = lout.length;
-        row.rrt_cost = lin.length + lout.length;
-        row.diff = row.rrt_cost - row.replay_length;
-        row.rel_diff = row.replay_length > 0 ? row.diff / row.replay_length : 0.0;
-        rep.max_rel_diff = std::max(rep.max_rel_diff, row.rel_diff);
-        rep.rrt_total += row.travel + row.rrt_cost;
-        if (row.rel_diff < -kShorterRel) {
-          std::string m = "RRT* found a shorter path (" + num(row.rrt_cost) + " < " + num(row.replay_length) + ")";
-          if (row.radius_reduced) {
-            row.status = "warn";
-            row.message = m + "; RRT* ran with radius " + num(row.rrt_radius) + " < r' " + num(rp) +
-                          " (an endpoint is that close to an obstacle), so this is not a proof";
-          } else {
-            fail(row, m + ": the claimed path is not a shortest path");
-          }
-        } else if (row.rel_diff > opt.tolerance) {
-          fail(row, "RRT* is longer than the claim by " + num(100 * row.rel_diff) + "% > --tolerance " +
-                        num(100 * opt.tolerance) + "%: either the claimed cost is wrong or RRT* did not converge "
-                        "(raise --rrt-iterations)");
-        } else if (row.radius_reduced) {
-          row.status = "warn";
-          row.message = "RRT* ran with radius " + num(row.rrt_radius) + " < r' " + num(rp) +
-                        " (an endpoint is closer than r' to an obstacle)";
-        }
-      }
-      if (opt.footprint && s.footprint && lin.found && lout.found) {
-        seed_ompl(leg_seed(opt.seed, row.index, 2));
-        LegResult qin = plan_rect(w, a, st.base, s.footprint->x, s.footprint->y, opt.rrt_iterations);
-        seed_ompl(leg_seed(opt.seed, row.index, 3));
-        LegResult qout = plan_rect(w, st.base, b, s.footprint->x, s.footprint->y, opt.rrt_iterations);
-        if (!qin.found || !qout.found) {
-          fail(row, std::string("the SE(2) rectangle planner found no ") + (qin.found ? "path_out" : "path_in") +
-                        " where the disc path exists: " + (qin.found ? qout.note : qin.note) + " (planner failure)");
-        } else {
-          row.rect_cost = qin.length + qout.length;
-          row.rect_rel_diff = row.replay_length > 0 ? (row.rect_cost - row.replay_length) / row.replay_length : 0.0;
-        }
-      }
-    }
-    rep.replay_total += row.travel + row.replay_length;
-    removed[st.k] = true;
-    cur = st.leave;
-    rep.steps.push_back(row);
   }
+};
+
+// Order and travel, grasp, fingers, base, both claimed paths and the
+// claimed cost, in the state before the step. Throws StepFail.
+void check_step(const Replay& rp, const StepInput& st, const StepRow& row, const World& w) {
+  const SScene& s = rp.s;
+  if (rp.removed[st.k]) throw StepFail{"object '" + row.object + "' was already removed"};
+  check_contacts(s, st);
+  check_fingers(s, rp.removed, st);
+  check_uncovered(s, rp.removed, st);
+  check_base(s, st, w, rp.r);
+  check_polyline(w, st.in, s.exits[st.enter].mid(), st.base, "path_in", "the midpoint of exit '" + row.enter + "'",
+                 "the base", rp.r, rp.tol);
+  check_polyline(w, st.out, st.base, s.exits[st.leave].mid(), "path_out", "the base",
+                 "the midpoint of exit '" + row.leave + "'", rp.r, rp.tol);
+  if (std::abs(row.claimed_paths - row.replay_length) > kCostRel * std::max(1.0, std::abs(st.cost)))
+    throw StepFail{"cost " + num(st.cost) + " is not travel " + num(row.travel) + " + path length " +
+                   num(row.replay_length) + " = " + num(row.travel + row.replay_length)};
+}
+
+// ---------------------------------------------------- RRT* re-planning ---
+
+// RRT*'s disc legs against the claim (docs/replay-checker.md, "Tolerance"):
+// shorter than the claim is a FAIL (not a shortest path) unless RRT* ran
+// with a reduced radius, longer by more than --tolerance is a FAIL.
+void judge_rrt(Replay& rp, StepRow& row, const LegResult& lin, const LegResult& lout) {
+  for (P q : lin.path) row.rrt_path_in.push_back({q.x, q.y});
+  for (P q : lout.path) row.rrt_path_out.push_back({q.x, q.y});
+  row.rrt_in = lin.length;
+  row.rrt_out = lout.length;
+  row.rrt_cost = lin.length + lout.length;
+  row.diff = row.rrt_cost - row.replay_length;
+  row.rel_diff = row.replay_length > 0 ? row.diff / row.replay_length : 0.0;
+  rp.rep.max_rel_diff = std::max(rp.rep.max_rel_diff, row.rel_diff);
+  rp.rep.rrt_total += row.travel + row.rrt_cost;
+  if (row.rel_diff < -kShorterRel) {
+    std::string m = "RRT* found a shorter path (" + num(row.rrt_cost) + " < " + num(row.replay_length) + ")";
+    if (row.radius_reduced) {
+      row.status = "warn";
+      row.message = m + "; RRT* ran with radius " + num(row.rrt_radius) + " < r' " + num(rp.r_prime) +
+                    " (an endpoint is that close to an obstacle), so this is not a proof";
+    } else {
+      rp.fail(row, m + ": the claimed path is not a shortest path");
+    }
+  } else if (row.rel_diff > rp.opt.tolerance) {
+    rp.fail(row, "RRT* is longer than the claim by " + num(100 * row.rel_diff) + "% > --tolerance " +
+                     num(100 * rp.opt.tolerance) + "%: either the claimed cost is wrong or RRT* did not converge "
+                     "(raise --rrt-iterations)");
+  } else if (row.radius_reduced) {
+    row.status = "warn";
+    row.message = "RRT* ran with radius " + num(row.rrt_radius) + " < r' " + num(rp.r_prime) +
+                  " (an endpoint is closer than r' to an obstacle)";
+  }
+}
+
+// The rectangle in SE(2) (--footprint, docs/replay-checker.md): both legs
+// again, reported beside the disc's cost.
+void replan_footprint(Replay& rp, StepRow& row, const StepInput& st, const World& w, P a, P b) {
+  const P fp = *rp.s.footprint;
+  seed_ompl(leg_seed(rp.opt.seed, row.index, 2));
+  LegResult qin = plan_rect(w, a, st.base, fp.x, fp.y, rp.opt.rrt_iterations);
+  seed_ompl(leg_seed(rp.opt.seed, row.index, 3));
+  LegResult qout = plan_rect(w, st.base, b, fp.x, fp.y, rp.opt.rrt_iterations);
+  if (!qin.found || !qout.found) {
+    rp.fail(row, std::string("the SE(2) rectangle planner found no ") + (qin.found ? "path_out" : "path_in") +
+                     " where the disc path exists: " + (qin.found ? qout.note : qin.note) + " (planner failure)");
+  } else {
+    row.rect_cost = qin.length + qout.length;
+    row.rect_rel_diff = row.replay_length > 0 ? (row.rect_cost - row.replay_length) / row.replay_length : 0.0;
+  }
+}
+
+// Both legs of a replayed step re-planned with OMPL RRT* (scene_rrt.cpp).
+void replan_step(Replay& rp, StepRow& row, const StepInput& st, const World& w) {
+  const SScene& s = rp.s;
+  const P a = s.exits[st.enter].mid(), b = s.exits[st.leave].mid();
+  // RRT* uses r' so that its free space lies inside the visibility
+  // planner's (grown by the circumscribing polygon); an endpoint closer
+  // than r' to an obstacle forces the radius down to its clearance.
+  const double r_in = std::min({rp.r_prime, clearance(w, a), clearance(w, st.base)});
+  const double r_out = std::min({rp.r_prime, clearance(w, st.base), clearance(w, b)});
+  row.rrt_radius = std::min(r_in, r_out);
+  row.radius_reduced = row.rrt_radius < rp.r_prime * (1 - 1e-12);
+  seed_ompl(leg_seed(rp.opt.seed, row.index, 0));
+  LegResult lin = plan_disc(w, a, st.base, r_in, rp.opt.rrt_iterations);
+  seed_ompl(leg_seed(rp.opt.seed, row.index, 1));
+  LegResult lout = plan_disc(w, st.base, b, r_out, rp.opt.rrt_iterations);
+  row.rrt_iterations = lin.iterations + lout.iterations;
+  if (!lin.found || !lout.found) {
+    rp.fail(row, "RRT* (disc radius " + num(row.rrt_radius) + ") found no " + (lin.found ? "path_out" : "path_in") +
+                     " where the claimed path exists: " + (lin.found ? lout.note : lin.note) +
+                     " (planner failure, or raise --rrt-iterations)");
+  } else {
+    judge_rrt(rp, row, lin, lout);
+  }
+  if (rp.opt.footprint && s.footprint && lin.found && lout.found) replan_footprint(rp, row, st, w, a, b);
+}
+
+// One step: read, replay, re-plan, advance. False when the step cannot be
+// read (the state after it is unknown, so the replay stops).
+bool replay_step(Replay& rp, const json& js, std::size_t i) {
+  const SScene& s = rp.s;
+  StepRow row;
+  row.index = static_cast<int>(i);
+  if (js.is_object() && js.contains("object") && js["object"].is_string()) row.object = js["object"].get<std::string>();
+  StepInput st;
+  try {
+    st = read_step(s, js, "steps[" + std::to_string(i) + "]");
+  } catch (const StepFail& f) {
+    rp.fail(row, f.msg);
+    rp.rep.steps.push_back(row);
+    return false;
+  }
+  row.enter = s.exits[st.enter].name;
+  row.leave = s.exits[st.leave].name;
+  row.claimed_cost = st.cost;
+  rp.step_sum += st.cost;
+  row.travel = s.travel[rp.cur][st.enter];
+  row.claimed_paths = st.cost - row.travel;
+  row.replay_length = polyline_length(st.in) + polyline_length(st.out);
+  const World w = make_world(s, rp.removed);  // the carried object stays an obstacle on both legs
+  try {
+    check_step(rp, st, row, w);
+  } catch (const StepFail& f) {
+    rp.fail(row, f.msg);
+  }
+  if (rp.opt.replan && row.status != "FAIL") replan_step(rp, row, st, w);
+  rp.rep.replay_total += row.travel + row.replay_length;
+  rp.removed[st.k] = true;
+  rp.cur = st.leave;
+  rp.rep.steps.push_back(row);
+  return true;
+}
+
+// ------------------------------------------------------ totals, timing ---
+
+// After the steps: every object removed, the plan's cost the sum of its
+// steps and of travel + path lengths, and the optional execution time
+// (docs/scene.md "timing": distance / speed + steps x (grasp + release)).
+void check_totals(const Replay& rp, const json& pdoc) {
+  const SScene& s = rp.s;
+  Report& rep = rp.rep;
   if (rep.message.empty()) {
     for (std::size_t k = 0; k < s.objects.size(); ++k)
-      if (!removed[k]) {
+      if (!rp.removed[k]) {
         rep.message = "object '" + s.objects[k].name + "' is never removed";
         break;
       }
   }
-  if (rep.message.empty() && std::abs(step_sum - rep.claimed_total) > kCostRel * std::max(1.0, std::abs(rep.claimed_total)))
-    rep.message = "plan cost " + num(rep.claimed_total) + " is not the sum of its step costs " + num(step_sum);
-  if (rep.message.empty() && std::abs(rep.replay_total - rep.claimed_total) > kCostRel * std::max(1.0, std::abs(rep.claimed_total)))
+  const double claimed_tol = kCostRel * std::max(1.0, std::abs(rep.claimed_total));
+  if (rep.message.empty() && std::abs(rp.step_sum - rep.claimed_total) > claimed_tol)
+    rep.message = "plan cost " + num(rep.claimed_total) + " is not the sum of its step costs " + num(rp.step_sum);
+  if (rep.message.empty() && std::abs(rep.replay_total - rep.claimed_total) > claimed_tol)
     rep.message = "plan cost " + num(rep.claimed_total) + " is not travel + path lengths " + num(rep.replay_total);
-  if (rep.message.empty() && pdoc.contains("execution_time_s")) {
-    // Execution-time model: distance / speed + objects x (grasp + release).
-    if (!s.timing) rep.message = "plan carries execution_time_s but the scene has no timing block";
-    else if (!pdoc["execution_time_s"].is_number()) unreadable("execution_time_s", "must be a number");
-    else {
-      const double t = rep.replay_total / s.speed + static_cast<double>(steps.size()) * (s.grasp_s + s.release_s);
-      const double claimed = pdoc["execution_time_s"].get<double>();
-      if (std::abs(t - claimed) > kCostRel * std::max(1.0, std::abs(t)))
-        rep.message = "execution_time_s " + num(claimed) + " is not distance / speed + steps x (grasp_s + release_s) = " + num(t);
-    }
+  if (!rep.message.empty() || !pdoc.contains("execution_time_s")) return;
+  if (!s.timing) rep.message = "plan carries execution_time_s but the scene has no timing block";
+  else if (!pdoc["execution_time_s"].is_number()) unreadable("execution_time_s", "must be a number");
+  else {
+    const double t = rep.replay_total / s.speed + static_cast<double>(pdoc["steps"].size()) * (s.grasp_s + s.release_s);
+    const double claimed = pdoc["execution_time_s"].get<double>();
+    if (std::abs(t - claimed) > kCostRel * std::max(1.0, std::abs(t)))
+      rep.message = "execution_time_s " + num(claimed) + " is not distance / speed + steps x (grasp_s + release_s) = " + num(t);
   }
+}
+
+Report run(const std::string& scene_text, const std::string& plan_text, const Options& opt) {
+  Report rep;
+  rep.options = opt;
+  rep.seed = opt.seed;
+  const Inputs in = read_inputs(scene_text, plan_text, opt);
+  if (!read_plan_header(in.plan, rep)) return rep;
+  Replay rp(in.scene, opt, rep);
+  const json& steps = in.plan["steps"];
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    if (!replay_step(rp, steps[i], i)) break;
+  check_totals(rp, in.plan);
   rep.ok = rep.message.empty();
   return rep;
 }

@@ -1,6 +1,7 @@
 // Plain-double planar primitives of the scene replay checker (see
 // scene_geom.hpp). No CGAL and nothing from geometry/: the checker must not
-// share code with the visibility-graph planner it verifies (issue 5).
+// share code with the visibility-graph planner it verifies
+// (docs/replay-checker.md).
 #include "scene_geom.hpp"
 
 #include <algorithm>

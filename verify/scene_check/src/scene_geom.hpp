@@ -1,7 +1,7 @@
 // Plain-double planar primitives for the scene replay checker (verify/):
 // point-in-polygon, segment distances, polygon overlap, convex hull. Written
 // independently of geometry/ (which uses CGAL) so that the checker shares no
-// code with the pipeline it checks (issue 5, "Replay checker").
+// code with the pipeline it checks (docs/replay-checker.md).
 #pragma once
 
 #include <vector>

@@ -95,25 +95,23 @@ double opt_num(const json& o, const char* k, double def, const std::string& path
   return it == o.end() ? def : num(*it, key(path, k));
 }
 
-}  // namespace
-
-SScene read_scene_json(const json& doc) {
-  if (!doc.is_object()) bad("", "a crp-scene must be a JSON object");
-  if (str(need(doc, "", "format"), "format") != "crp-scene") bad("format", "expected \"crp-scene\"");
-  SScene s;
-  if (auto it = doc.find("name"); it != doc.end() && it->is_string()) s.name = it->get<std::string>();
+// Room: the workspace (its bounding-box diagonal sets the tolerances) and
+// the static obstacles.
+void read_room(const json& doc, SScene& s) {
   s.workspace = polygon(need(doc, "", "workspace"), "workspace");
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
   for (P q : s.workspace) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
   s.scale = std::hypot(x1 - x0, y1 - y0);
-  const double on_tol = 1e-6 * s.scale;
-
   if (auto it = doc.find("obstacles"); it != doc.end()) {
     if (!it->is_array()) bad("obstacles", "must be an array");
     for (std::size_t i = 0; i < it->size(); ++i)
       s.obstacles.push_back(polygon(need((*it)[i], idx("obstacles", i), "polygon"), key(idx("obstacles", i), "polygon")));
   }
+}
 
+// Robot (disc radius, optional rectangular footprint), gripper, planner
+// tolerances and the optional timing block.
+void read_robot(const json& doc, SScene& s) {
   const json& robot = need(doc, "", "robot");
   s.radius = pos(need(robot, "robot", "radius"), "robot.radius");
   if (auto it = robot.find("footprint"); it != robot.end())
@@ -134,15 +132,18 @@ SScene read_scene_json(const json& doc) {
     }
     s.antipodal_tolerance_deg = opt_num(*it, "antipodal_tolerance", 5.0, "planner");
   }
-
   if (auto it = doc.find("timing"); it != doc.end()) {
     s.timing = true;
     s.speed = pos(need(*it, "timing", "speed"), "timing.speed");
     s.grasp_s = num(need(*it, "timing", "grasp_s"), "timing.grasp_s");
     s.release_s = num(need(*it, "timing", "release_s"), "timing.release_s");
   }
+}
 
-  // Exits: a segment on one workspace edge.
+// Exits: each a segment on one workspace edge, named uniquely; the start
+// exit by name.
+void read_exits(const json& doc, SScene& s) {
+  const double on_tol = 1e-6 * s.scale;
   const json& ex = need(doc, "", "exits");
   if (!ex.is_array() || ex.empty()) bad("exits", "must be a non-empty array");
   const std::size_t nw = s.workspace.size();
@@ -166,8 +167,11 @@ SScene read_scene_json(const json& doc) {
   for (std::size_t i = 0; i < s.exits.size(); ++i)
     if (s.exits[i].name == start) s.start = static_cast<int>(i);
   if (s.start < 0) bad("start", "unknown exit '" + start + "'");
+}
 
-  // Walls: each workspace edge minus the openings on it.
+// Walls: each workspace edge minus the openings on it.
+void build_walls(SScene& s) {
+  const std::size_t nw = s.workspace.size();
   for (std::size_t k = 0; k < nw; ++k) {
     P u = s.workspace[k], v = s.workspace[(k + 1) % nw];
     const double L = dist(u, v);
@@ -188,22 +192,31 @@ SScene read_scene_json(const json& doc) {
     }
     piece(from, L);
   }
+}
 
-  // Exit travel: given, or the shorter boundary walk between midpoints; then closed.
+// The given exit_travel matrix: square, >= 0, zero diagonal.
+void read_travel_matrix(const json& m, SScene& s) {
   const std::size_t ne = s.exits.size();
+  if (!m.is_array() || m.size() != ne) bad("exit_travel", "must be a " + std::to_string(ne) + " x " + std::to_string(ne) + " matrix");
+  for (std::size_t i = 0; i < ne; ++i) {
+    const json& row = m[i];
+    if (!row.is_array() || row.size() != ne) bad(idx("exit_travel", i), "must have " + std::to_string(ne) + " entries");
+    for (std::size_t j = 0; j < ne; ++j) {
+      double x = num(row[j], idx(idx("exit_travel", i), j));
+      if (x < 0 || (i == j && x != 0)) bad(idx(idx("exit_travel", i), j), "must be >= 0 with a zero diagonal");
+      s.travel[i][j] = x;
+    }
+  }
+}
+
+// Exit travel: given, or the shorter boundary walk between midpoints; then
+// closed under shortest paths.
+void read_travel(const json& doc, SScene& s) {
+  const std::size_t ne = s.exits.size(), nw = s.workspace.size();
   s.travel.assign(ne, std::vector<double>(ne, 0.0));
   if (auto it = doc.find("exit_travel"); it != doc.end()) {
     s.travel_derived = false;
-    if (!it->is_array() || it->size() != ne) bad("exit_travel", "must be a " + std::to_string(ne) + " x " + std::to_string(ne) + " matrix");
-    for (std::size_t i = 0; i < ne; ++i) {
-      const json& row = (*it)[i];
-      if (!row.is_array() || row.size() != ne) bad(idx("exit_travel", i), "must have " + std::to_string(ne) + " entries");
-      for (std::size_t j = 0; j < ne; ++j) {
-        double x = num(row[j], idx(idx("exit_travel", i), j));
-        if (x < 0 || (i == j && x != 0)) bad(idx(idx("exit_travel", i), j), "must be >= 0 with a zero diagonal");
-        s.travel[i][j] = x;
-      }
-    }
+    read_travel_matrix(*it, s);
   } else {
     std::vector<double> at_vertex(nw + 1, 0.0);
     for (std::size_t k = 0; k < nw; ++k) at_vertex[k + 1] = at_vertex[k] + dist(s.workspace[k], s.workspace[(k + 1) % nw]);
@@ -219,8 +232,28 @@ SScene read_scene_json(const json& doc) {
   for (std::size_t k = 0; k < ne; ++k)
     for (std::size_t i = 0; i < ne; ++i)
       for (std::size_t j = 0; j < ne; ++j) s.travel[i][j] = std::min(s.travel[i][j], s.travel[i][k] + s.travel[k][j]);
+}
 
-  // Objects.
+// One object's shape: a polygon, a rectangle or a Tetris piece.
+Poly read_shape(const json& o, const std::string& p) {
+  if (auto it = o.find("polygon"); it != o.end()) return polygon(*it, key(p, "polygon"));
+  if (auto it = o.find("rectangle"); it != o.end()) {
+    const std::string rp = key(p, "rectangle");
+    const json& size = need(*it, rp, "size");
+    if (!size.is_array() || size.size() != 2) bad(key(rp, "size"), "must be [length, width]");
+    return ccw(rect_poly(point(need(*it, rp, "center"), key(rp, "center")), pos(size[0], idx(key(rp, "size"), 0)),
+                         pos(size[1], idx(key(rp, "size"), 1)), opt_num(*it, "angle", 0.0, rp)));
+  }
+  if (auto it = o.find("piece"); it != o.end()) {
+    const std::string pp = key(p, "piece");
+    return ccw(piece_poly(str(need(*it, pp, "kind"), key(pp, "kind")), point(need(*it, pp, "center"), key(pp, "center")),
+                          pos(need(*it, pp, "cell"), key(pp, "cell")), opt_num(*it, "angle", 0.0, pp), key(pp, "kind")));
+  }
+  bad(p, "needs one of 'polygon', 'rectangle', 'piece'");
+}
+
+// Objects: unique names, optional integer level, a shape.
+void read_objects(const json& doc, SScene& s) {
   const json& objs = need(doc, "", "objects");
   if (!objs.is_array()) bad("objects", "must be an array");
   for (std::size_t i = 0; i < objs.size(); ++i) {
@@ -234,23 +267,24 @@ SScene read_scene_json(const json& doc) {
       if (!it->is_number_integer()) bad(key(p, "level"), "must be an integer");
       so.level = static_cast<int>(it->get<long long>());
     }
-    if (auto it = o.find("polygon"); it != o.end()) {
-      so.shape = polygon(*it, key(p, "polygon"));
-    } else if (auto it = o.find("rectangle"); it != o.end()) {
-      const std::string rp = key(p, "rectangle");
-      const json& size = need(*it, rp, "size");
-      if (!size.is_array() || size.size() != 2) bad(key(rp, "size"), "must be [length, width]");
-      so.shape = ccw(rect_poly(point(need(*it, rp, "center"), key(rp, "center")), pos(size[0], idx(key(rp, "size"), 0)),
-                               pos(size[1], idx(key(rp, "size"), 1)), opt_num(*it, "angle", 0.0, rp)));
-    } else if (auto it = o.find("piece"); it != o.end()) {
-      const std::string pp = key(p, "piece");
-      so.shape = ccw(piece_poly(str(need(*it, pp, "kind"), key(pp, "kind")), point(need(*it, pp, "center"), key(pp, "center")),
-                                pos(need(*it, pp, "cell"), key(pp, "cell")), opt_num(*it, "angle", 0.0, pp), key(pp, "kind")));
-    } else {
-      bad(p, "needs one of 'polygon', 'rectangle', 'piece'");
-    }
+    so.shape = read_shape(o, p);
     s.objects.push_back(std::move(so));
   }
+}
+
+}  // namespace
+
+SScene read_scene_json(const json& doc) {
+  if (!doc.is_object()) bad("", "a crp-scene must be a JSON object");
+  if (str(need(doc, "", "format"), "format") != "crp-scene") bad("format", "expected \"crp-scene\"");
+  SScene s;
+  if (auto it = doc.find("name"); it != doc.end() && it->is_string()) s.name = it->get<std::string>();
+  read_room(doc, s);
+  read_robot(doc, s);
+  read_exits(doc, s);
+  build_walls(s);
+  read_travel(doc, s);
+  read_objects(doc, s);
   return s;
 }
 

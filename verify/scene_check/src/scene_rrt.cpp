@@ -1,5 +1,5 @@
 // Collision model and OMPL RRT* planners of the scene replay checker (see
-// scene_rrt.hpp; issue 5, paper Section 6 uses RRT*). The motion validators
+// scene_rrt.hpp and docs/replay-checker.md; paper Section 6 uses RRT*). The motion validators
 // are exact (disc) or conservative-exact (rectangle, swept convex hulls with
 // bisection): OMPL's DiscreteMotionValidator is never used.
 #include "scene_rrt.hpp"

@@ -1,5 +1,5 @@
 // The checker's collision model and its second, independent base-motion
-// planner (issue 5; the paper's own choice, Section 6: OMPL RRT*). Two robot
+// planner (docs/replay-checker.md; the paper's own choice, Section 6: OMPL RRT*). Two robot
 // models: a disc in R^2 and the rectangular footprint (the youBot) in SE(2).
 // Edge checks are exact against the polygons (disc) or conservative-exact by
 // swept convex hulls with bisection (rectangle), never OMPL's discrete

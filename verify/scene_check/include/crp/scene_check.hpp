@@ -1,11 +1,11 @@
-// The scene replay checker behind `crp check scene.json plan.json` (issue 5,
-// "Replay checker"; paper Section 3.2 cost model). It replays a crp-plan of a
+// The scene replay checker behind `crp check scene.json plan.json`
+// (docs/replay-checker.md; paper Section 3.2 cost model). It replays a crp-plan of a
 // crp-scene step by step from the file texts alone: object order, exit
 // travel, grasp feasibility, collision-free claimed paths (exact disc test),
 // claimed costs = polyline lengths; then it re-plans every leg with a second,
 // independent planner (OMPL RRT*) and reports the cost differences.
 // It shares no code with geometry/ or sequencing/ (no CGAL, no visibility
-// graph). Plain types only; OMPL stays inside verify/src.
+// graph). Plain types only; OMPL stays inside verify/scene_check/src.
 #pragma once
 
 #include <array>
