@@ -3,7 +3,8 @@
 // formula, meta keys, forward plans replayed by the independent checker,
 // backward decoding of exact plans, the delicate cases (pure and unused
 // variables, unit and duplicate clauses, the eps budget), two exits, the
-// picture and the CLI.
+// picture and the CLI, the object order and wiring of the layout, and the
+// 'all' gray rule.
 #include <catch2/catch.hpp>
 
 #include <crp/check.hpp>
@@ -328,4 +329,52 @@ TEST_CASE("shipped reduced instances are what crp reduce produces today") {
     // And the formula it came from is recorded in meta.
     CHECK(crp::mpsat::parse(shipped.meta.at("formula").get<std::string>()).clauses.size() == 2);
   }
+}
+
+TEST_CASE("object order and wiring follow the layout: Section 4.2 gadgets, then 4.3 connections and clauses, then 4.4 cap and grays") {
+  const auto f = crp::mpsat::parse(kFig4);
+  const auto r = red::reduce(f);
+  const auto& objs = r.instance.objects;
+  REQUIRE(objs.size() == 37);
+  // Per variable G_i, O_i, P_i (Fig. 4 keeps every variable, in order).
+  for (int i = 1; i <= 5; ++i) {
+    CHECK(objs[3 * (i - 1)].name == "G" + std::to_string(i));
+    CHECK(objs[3 * (i - 1) + 1].name == "O" + std::to_string(i));
+    CHECK(objs[3 * (i - 1) + 2].name == "P" + std::to_string(i));
+    CHECK(r.green[i] == 3 * (i - 1));
+    CHECK(r.purple[i] == 3 * (i - 1) + 2);
+  }
+  // Then one connection per literal, clause by clause, in literal order.
+  CHECK(objs[15].name == "lime x1->c1");
+  CHECK(objs[16].name == "lime x2->c1");
+  CHECK(objs[17].name == "lime x1->c2");
+  CHECK(objs[28].name == "yellow x5->c5");
+  // Then the clause objects, the cap and the two grays.
+  for (int j = 0; j < 5; ++j) CHECK(objs[29 + j].name == "clause c" + std::to_string(j + 1));
+  CHECK(r.cap == 34);
+  CHECK(objs[35].name == "gray-left");
+  CHECK(objs[36].name == "gray-right");
+  // The options each piece gets, with the extras (default) and without.
+  CHECK(objs[r.green[1]].options.size() == 5);
+  CHECK(objs[15].options.size() == 5);
+  CHECK(objs[29].options.size() == 2 * 4);  // c1 has two connections
+  red::Params plain;
+  plain.extras = false;
+  const auto q = red::reduce(f, plain);
+  CHECK(q.instance.objects[q.green[1]].options.size() == 2);
+  CHECK(q.instance.objects[15].options.size() == 3);
+  CHECK(q.instance.objects[29].options.size() == 2 * 2);
+  // A clause's side exits need the cap gone; its outer option from M does not.
+  CHECK(requires_names(q, 29, 0) == std::vector<std::string>{"lime x1->c1"});
+  CHECK(requires_names(q, 29, 1) == std::vector<std::string>{"lime x1->c1", "cap"});
+}
+
+TEST_CASE("GrayRule::all: each gray waits for every clause of its side") {
+  red::Params p;
+  p.gray = red::GrayRule::all;
+  const auto r = red::reduce(crp::mpsat::parse(kFig4), p);
+  CHECK(requires_names(r, object(r, "gray-left"), 0) ==
+        std::vector<std::string>{"clause c1", "clause c2", "clause c3"});
+  CHECK(requires_names(r, object(r, "gray-right"), 0) == std::vector<std::string>{"clause c4", "clause c5"});
+  CHECK(r.instance.meta["gray_rule"] == "all");
 }

@@ -2,7 +2,9 @@
 // the harness passes a small random batch with the default (normalised)
 // construction for 3 and 2 exits, finds and shrinks counterexamples to the
 // paper's raw reading, its exhaustive plan-space search agrees with the
-// exact solver, and the CLI maps outcomes to exit codes and writes reports.
+// exact solver, the CLI maps outcomes to exit codes and writes reports, and
+// check_formula's stages stop where they should (unknown on an exhausted
+// budget; every stage on a passing formula).
 #include <catch2/catch.hpp>
 
 #include <crp/check.hpp>
@@ -166,4 +168,34 @@ TEST_CASE("verify reduction: the backward and lemma1 counterexamples of the raw 
   // The normalised construction passes both.
   CHECK(vr::check_formula(crp::mpsat::parse("p cnf 2 2\n-1 0\n2 0\n"), vr::Options{}).outcome == vr::Outcome::pass);
   CHECK(vr::check_formula(crp::mpsat::parse("p cnf 1 1\n-1 0\n"), vr::Options{}).outcome == vr::Outcome::pass);
+}
+
+TEST_CASE("check_formula: an exact solver out of budget is unknown, with no claim and no witness plan") {
+  vr::Options opt;
+  opt.limits.max_expansions = 1;
+  const auto c = vr::check_formula(crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n"), opt);
+  CHECK(c.outcome == vr::Outcome::unknown);
+  CHECK(c.claim.empty());
+  CHECK(c.bad_plan_json.empty());
+  CHECK(c.message.find("astar stopped") == 0);
+  CHECK(c.sat);  // the ground truth ran before the exact solve
+  CHECK(c.opt == crp::kInf);
+  CHECK(c.models_checked == 0);
+  CHECK(!c.instance_json.empty());
+}
+
+TEST_CASE("check_formula: a passing formula runs every stage in order") {
+  vr::Options opt;
+  opt.dp_max_objects = 40;
+  opt.permutations = 2;
+  const auto c = vr::check_formula(crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n"), opt);
+  REQUIRE(c.outcome == vr::Outcome::pass);
+  CHECK(c.claim.empty());
+  CHECK(c.sat);
+  CHECK(c.allplans);               // small enough for the exhaustive plan space
+  CHECK(c.opt >= c.bound);         // Lemma 1
+  CHECK(c.opt <= c.threshold);     // Theorem 1, SAT side
+  CHECK(c.models_checked == 2);    // x1 xor x2: two models, two forward plans
+  // Decoded: the plan-space cap states, then astar, dp, two shuffles and the two forward plans.
+  CHECK(c.plans_decoded > 6);
 }

@@ -2,6 +2,10 @@
 // point-in-polygon, segment distances, polygon overlap, convex hull. Written
 // independently of geometry/ (which uses CGAL) so that the checker shares no
 // code with the pipeline it checks (docs/replay-checker.md).
+// Points stay a plain struct, not Eigen vectors: the only linear algebra is
+// one 2x2 rotation (rotate, used for the rectangle and piece poses), lengths
+// are std::hypot (Eigen's norm() rounds differently), and wrapping the
+// few pose formulas in Eigen types would add conversions, not clarity.
 #pragma once
 
 #include <vector>
