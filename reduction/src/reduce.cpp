@@ -4,6 +4,10 @@
 // of Lemma 1's proof for a satisfying assignment, and the assignment read
 // back from any plan ("which literal objects went before the cap", proof of
 // Theorem 1). docs/reduction.md gives the object table and the inequalities.
+// reduce() runs the paper's stages in order: normalisation, the layout
+// (layout.hpp: embedding and object indices), the variable gadgets (4.2),
+// the clause gadgets (4.3), the assembly (4.4: exits, cap, grays), then the
+// claims (Lemma 1's bound, the threshold T, the UNSAT gap, the warnings).
 #include <crp/reduction.hpp>
 
 #include "layout.hpp"

@@ -4,8 +4,11 @@
 // yellow ones to the cyan negative clauses on the right, the black cap, the
 // two gray objects and the red exits. Schematic: w2 >> w1 makes a true
 // scale unreadable, so the two horizontal stretches get fixed widths and the
-// picture says so.
+// picture says so. draw() first lays the schematic out (Schematic: columns,
+// rows, bands), then paints it piece by piece in the paper's colours.
 #include <crp/reduction.hpp>
+
+#include "layout.hpp"
 
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -229,9 +232,8 @@ void paint_notes(cairo_t* cr, const Reduced& r, const Schematic& sc, double heig
        11);
 }
 
-void draw(cairo_t* cr, const Reduced& r, double height) {
-  mpsat::Embedding emb;
-  if (r.n > 0) emb = mpsat::embed(r.encoded);
+// emb: the embedding reduce() built the gadgets on (detail::Layout).
+void draw(cairo_t* cr, const Reduced& r, const mpsat::Embedding& emb, double height) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   const Schematic sc = schematic(emb, r.n, r.m, height);
@@ -246,11 +248,9 @@ void draw(cairo_t* cr, const Reduced& r, double height) {
 
 void render(const Reduced& r, const std::string& path) {
   int rows = 0;
-  if (r.n > 0) {
-    const auto emb = mpsat::embed(r.encoded);
-    for (int i = 1; i <= r.n; ++i)
-      rows += static_cast<int>(std::max(emb.pos_legs[i].size(), emb.neg_legs[i].size()));
-  }
+  const detail::Layout lay = detail::layout_of(r.encoded);
+  for (int i = 1; i <= r.n; ++i)
+    rows += static_cast<int>(std::max(lay.emb.pos_legs[i].size(), lay.emb.neg_legs[i].size()));
   const double width = 2 * (90 + 380 + 200);
   const double height = 200 + 9.0 * rows + 42.0 * r.n + 60;
   const bool png = path.size() >= 4 && path.substr(path.size() - 4) == ".png";
@@ -263,7 +263,7 @@ void render(const Reduced& r, const std::string& path) {
     throw InputError(path + ": cannot create the picture");
   }
   cairo_t* cr = cairo_create(surf);
-  draw(cr, r, height);
+  draw(cr, r, lay.emb, height);
   cairo_destroy(cr);
   cairo_surface_flush(surf);
   cairo_status_t st = CAIRO_STATUS_SUCCESS;
