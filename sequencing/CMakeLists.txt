@@ -4,6 +4,8 @@
 add_library(crp_sequencing STATIC
   src/astar.cpp
   src/beam.cpp
+  src/bound.cpp
+  src/budget.cpp
   src/dp.cpp
   src/exact_common.cpp
   src/greedy.cpp
@@ -12,7 +14,8 @@ add_library(crp_sequencing STATIC
   src/mcts.cpp
   src/plan.cpp
   src/problem.cpp
-  src/registry.cpp)
+  src/registry.cpp
+  src/rollout.cpp)
 target_include_directories(crp_sequencing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(crp_sequencing PUBLIC crp_model)

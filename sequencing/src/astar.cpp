@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstring>
 #include <numeric>
 #include <stdexcept>
 
@@ -19,13 +18,6 @@ namespace crp {
 namespace {
 
 using exact::SetTable;
-
-struct Config {
-  bool exit_bound = true;
-  bool free_removal = true;
-  bool dominance = true;
-  bool clustering = true;
-};
 
 // Payload of one set record: for each exit x, three words:
 //   [3x]   g (double bits; +inf = not reached)
@@ -48,9 +40,9 @@ bool worse(const Entry& a, const Entry& b) {
 
 class Search {
  public:
-  Search(const Problem& p, const Config& cfg, const Limits& lim)
-      : p_(p), cfg_(cfg), budget_(lim), n_(p.num_objects()), E_(p.num_exits()),
-        W_(std::max(1, (p.num_objects() + 63) / 64)), bounds_(p, cfg.exit_bound), nodes_(W_, 3 * E_) {}
+  Search(const Problem& p, const kit::AstarConfig& cfg, const Limits& lim)
+      : p_(p), cfg_(cfg), budget_(lim, 256), n_(p.num_objects()), E_(p.num_exits()),
+        bounds_(p, cfg.exit_bound), nodes_(n_, 3 * E_), cur_(n_), next_(n_) {}
 
   Result run();
 
@@ -59,14 +51,29 @@ class Search {
   bool dominated(std::uint64_t id, int e, double g) const;
   std::vector<Step> path_to(std::uint32_t id, int e) const;
   std::uint64_t bytes() const { return nodes_.bytes() + heap_.capacity() * sizeof(Entry); }
+  void push(const Entry& en) {
+    heap_.push_back(en);
+    std::push_heap(heap_.begin(), heap_.end(), worse);
+  }
+  void open_root();
+  bool next_open(Entry& top);
+  void expand(const Entry& top);
+  void relax(const Entry& top, const Move& m, int depth);
+  void improve_from(std::uint32_t id, int e);
+  Result finish_stopped(Result r);
 
   const Problem& p_;
-  Config cfg_;
-  exact::Budget budget_;
-  int n_, E_, W_;
+  kit::AstarConfig cfg_;
+  kit::Budget budget_;
+  int n_, E_;
   exact::BoundModel bounds_;
   SetTable nodes_;
   std::vector<Entry> heap_;
+  ObjectSet cur_, next_;     // the set being expanded and its successor
+  std::vector<Move> moves_;
+  std::vector<Step> incumbent_;
+  double ub_ = kInf;
+  std::uint64_t stored_ = 0, peak_ = 0;
 };
 
 // (S, e) with cost g is dominated by (S, x) with cost g_x when
@@ -89,8 +96,7 @@ std::vector<Step> Search::path_to(std::uint32_t id, int e) const {
   std::uint32_t cid = id;
   int ce = e;
   while (true) {
-    const std::uint64_t* pay = nodes_.payload(cid);
-    const std::uint64_t link = pay[3 * ce + 1];
+    const std::uint64_t link = nodes_.payload(cid)[3 * ce + 1];
     if (!(link & kHasParent)) break;
     chain.emplace_back(cid, ce);
     cid = static_cast<std::uint32_t>(link & 0xffffffffu);
@@ -99,7 +105,7 @@ std::vector<Step> Search::path_to(std::uint32_t id, int e) const {
   std::reverse(chain.begin(), chain.end());
   std::vector<Step> steps;
   ObjectSet s(n_);
-  std::memcpy(s.data(), nodes_.record(cid), sizeof(std::uint64_t) * s.words());
+  nodes_.read_key(cid, s);
   int at = ce;
   std::vector<Move> moves;
   for (const auto& [nid, ne] : chain) {
@@ -119,39 +125,42 @@ std::vector<Step> Search::path_to(std::uint32_t id, int e) const {
   return steps;
 }
 
-Result Search::run() {
-  Result r;
-  std::vector<Step> incumbent;
-  if (!exact::greedy_complete(p_, ObjectSet(n_), p_.start(), incumbent)) {
-    r.status = Status::infeasible;  // paper Prop. 1: greedy is stuck iff no plan exists
-    r.lower_bound = kInf;
-    return r;
+// Completes state (id, e) greedily; keeps the plan if it beats the incumbent.
+void Search::improve_from(std::uint32_t id, int e) {
+  std::vector<Step> steps = path_to(id, e);
+  ObjectSet s(n_);
+  nodes_.read_key(id, s);
+  if (kit::greedy_rollout(p_, s, e, steps) != kit::RolloutEnd::complete) return;
+  const double c = plan_cost(p_, steps);
+  if (c < ub_) {
+    ub_ = c;
+    incumbent_ = std::move(steps);
   }
-  double ub = plan_cost(p_, incumbent);
-  if (n_ == 0) {
-    r.status = Status::optimal;
-    r.cost = r.lower_bound = 0.0;
-    return r;
-  }
-  std::vector<std::uint64_t> key(W_, 0), key2(W_, 0);
+}
+
+// The root (empty set at the start exit), unless its bound already meets the
+// incumbent.
+void Search::open_root() {
   const int start = p_.start();
-  double lb = bounds_.lower_bound(key.data(), start);
-  std::uint64_t stored = 0, peak = 0;
-  std::string stop;
-  if (lb < ub) {
-    bool ins = false;
-    const std::uint32_t root = nodes_.insert(key.data(), &ins);
-    std::uint64_t* pay = nodes_.payload(root);
-    for (int x = 0; x < E_; ++x) pay[3 * x] = std::bit_cast<std::uint64_t>(kInf);
-    pay[3 * start] = std::bit_cast<std::uint64_t>(0.0);
-    stored = 1;
-    heap_.push_back(Entry{lb, 0.0, root, static_cast<std::uint32_t>(start)});
-  }
-  ObjectSet cur(n_);
-  std::vector<Move> moves;
+  const double lb = bounds_.lower_bound(cur_, start);
+  if (lb >= ub_) return;
+  bool ins = false;
+  const std::uint32_t root = nodes_.insert(cur_, &ins);
+  std::uint64_t* pay = nodes_.payload(root);
+  for (int x = 0; x < E_; ++x) pay[3 * x] = std::bit_cast<std::uint64_t>(kInf);
+  pay[3 * start] = std::bit_cast<std::uint64_t>(0.0);
+  stored_ = 1;
+  heap_.push_back(Entry{lb, 0.0, root, static_cast<std::uint32_t>(start)});
+}
+
+// Pops the next open state to expand into `top`, skipping stale and
+// dominated entries. Returns false when the search is over: the heap is
+// empty, its least f meets the incumbent, or the budget is spent (the state
+// then goes back on the heap).
+bool Search::next_open(Entry& top) {
   while (!heap_.empty()) {
-    const Entry top = heap_.front();
-    if (top.f >= ub) break;
+    top = heap_.front();
+    if (top.f >= ub_) return false;
     std::pop_heap(heap_.begin(), heap_.end(), worse);
     heap_.pop_back();
     std::uint64_t* pay = nodes_.payload(top.set);
@@ -162,115 +171,118 @@ Result Search::run() {
       continue;
     }
     const std::uint64_t b = bytes();
-    peak = std::max(peak, b);
-    stop = budget_.check(r.expanded, stored, b);
-    if (!stop.empty()) {
-      heap_.push_back(top);
-      std::push_heap(heap_.begin(), heap_.end(), worse);
-      break;
+    peak_ = std::max(peak_, b);
+    if (!budget_.spend(stored_, b)) {
+      push(top);
+      return false;
     }
     pay[3 * e + 1] |= kClosed;
-    ++r.expanded;
-    if ((r.expanded & 4095) == 0) {
-      // Periodic rollout: complete the state being expanded greedily, which
-      // tightens the incumbent (pruning, and the plan returned if stopped).
-      std::vector<Step> steps = path_to(top.set, e);
-      ObjectSet s(n_);
-      std::memcpy(s.data(), nodes_.record(top.set), sizeof(std::uint64_t) * s.words());
-      if (exact::greedy_complete(p_, s, e, steps)) {
-        const double c = plan_cost(p_, steps);
-        if (c < ub) {
-          ub = c;
-          incumbent = std::move(steps);
-        }
-      }
-    }
-    std::memcpy(key.data(), nodes_.record(top.set), sizeof(std::uint64_t) * W_);
-    std::memcpy(cur.data(), key.data(), sizeof(std::uint64_t) * cur.words());
-    const int depth = cur.count();
-    moves.clear();
-    p_.available(cur, moves);
-    if (cfg_.free_removal) {
-      // Free-removal rule: the first free move is the only successor.
-      for (const auto& m : moves)
-        if (exact::is_free_removal(bounds_, m, e)) {
-          const Move keep = m;
-          moves.assign(1, keep);
-          break;
-        }
-    }
-    for (const auto& m : moves) {
-      const double g2 = top.g + p_.travel(e, m.enter) + m.cost;
-      if (g2 >= ub) continue;
-      if (depth + 1 == n_) {  // a complete plan, better than the incumbent
-        incumbent = path_to(top.set, e);
-        incumbent.push_back(Step{m.object, m.option, m.enter, m.leave, p_.travel(e, m.enter) + m.cost});
-        ub = plan_cost(p_, incumbent);
-        continue;
-      }
-      std::memcpy(key2.data(), key.data(), sizeof(std::uint64_t) * W_);
-      exact::set_bit(key2.data(), m.object);
-      const int e2 = m.leave;
-      const double f2 = g2 + bounds_.lower_bound(key2.data(), e2);
-      if (f2 >= ub) continue;
-      const std::int64_t found = nodes_.find(key2.data());
-      std::uint32_t id;
-      if (found >= 0) {
-        id = static_cast<std::uint32_t>(found);
-        if (g_of(id, e2) <= g2) continue;
-        if (cfg_.dominance && dominated(id, e2, g2)) continue;
-      } else {
-        bool ins = false;
-        id = nodes_.insert(key2.data(), &ins);
-        std::uint64_t* np = nodes_.payload(id);
-        for (int x = 0; x < E_; ++x) np[3 * x] = std::bit_cast<std::uint64_t>(kInf);
-      }
-      std::uint64_t* np = nodes_.payload(id);
-      if (std::bit_cast<double>(np[3 * e2]) == kInf) ++stored;
-      np[3 * e2] = std::bit_cast<std::uint64_t>(g2);
-      np[3 * e2 + 1] = kHasParent | (static_cast<std::uint64_t>(e) << 32) | top.set;  // open again
-      np[3 * e2 + 2] = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(m.option)) << 32) |
-                       static_cast<std::uint32_t>(m.object);
-      heap_.push_back(Entry{f2, g2, id, static_cast<std::uint32_t>(e2)});
-      std::push_heap(heap_.begin(), heap_.end(), worse);
-    }
+    return true;
   }
-  peak = std::max(peak, bytes());
-  r.stored = stored;
-  r.peak_bytes = peak;
-  r.stop_reason = stop;
-  if (stop.empty()) {
-    // Every state with f < ub was expanded (or pruned soundly): ub is optimal.
-    r.steps = std::move(incumbent);
-    r.cost = ub;
-    r.lower_bound = ub;
-    r.status = Status::optimal;
-    return r;
+  return false;
+}
+
+void Search::expand(const Entry& top) {
+  const int e = static_cast<int>(top.exit);
+  // Periodic rollout: complete the state being expanded greedily, which
+  // tightens the incumbent (pruning, and the plan returned if stopped).
+  if ((budget_.expanded() & 4095) == 0) improve_from(top.set, e);
+  nodes_.read_key(top.set, cur_);
+  const int depth = cur_.count();
+  moves_.clear();
+  p_.available(cur_, moves_);
+  if (cfg_.free_removal) {
+    // Free-removal rule: the first free move is the only successor.
+    for (const auto& m : moves_)
+      if (exact::is_free_removal(bounds_, m, e)) {
+        const Move keep = m;
+        moves_.assign(1, keep);
+        break;
+      }
   }
-  // Stopped: the least f on the open list is a proven lower bound. Try to
-  // improve the incumbent by completing the most promising open state greedily.
-  lb = ub;
+  for (const auto& m : moves_) relax(top, m, depth);
+}
+
+// Offers the successor of `top` by move `m` (the set has `depth` objects).
+void Search::relax(const Entry& top, const Move& m, int depth) {
+  const int e = static_cast<int>(top.exit);
+  const double g2 = top.g + p_.travel(e, m.enter) + m.cost;
+  if (g2 >= ub_) return;
+  if (depth + 1 == n_) {  // a complete plan, better than the incumbent
+    incumbent_ = path_to(top.set, e);
+    incumbent_.push_back(Step{m.object, m.option, m.enter, m.leave, p_.travel(e, m.enter) + m.cost});
+    ub_ = plan_cost(p_, incumbent_);
+    return;
+  }
+  next_ = cur_;
+  next_.add(m.object);
+  const int e2 = m.leave;
+  const double f2 = g2 + bounds_.lower_bound(next_, e2);
+  if (f2 >= ub_) return;
+  const std::int64_t found = nodes_.find(next_);
+  std::uint32_t id;
+  if (found >= 0) {
+    id = static_cast<std::uint32_t>(found);
+    if (g_of(id, e2) <= g2) return;
+    if (cfg_.dominance && dominated(id, e2, g2)) return;
+  } else {
+    bool ins = false;
+    id = nodes_.insert(next_, &ins);
+    std::uint64_t* np = nodes_.payload(id);
+    for (int x = 0; x < E_; ++x) np[3 * x] = std::bit_cast<std::uint64_t>(kInf);
+  }
+  std::uint64_t* np = nodes_.payload(id);
+  if (std::bit_cast<double>(np[3 * e2]) == kInf) ++stored_;
+  np[3 * e2] = std::bit_cast<std::uint64_t>(g2);
+  np[3 * e2 + 1] = kHasParent | (static_cast<std::uint64_t>(e) << 32) | top.set;  // open again
+  np[3 * e2 + 2] =
+      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(m.option)) << 32) | static_cast<std::uint32_t>(m.object);
+  push(Entry{f2, g2, id, static_cast<std::uint32_t>(e2)});
+}
+
+// Stopped: the least f on the open list is a proven lower bound. Tries to
+// improve the incumbent by completing the most promising open state greedily.
+Result Search::finish_stopped(Result r) {
+  double lb = ub_;
   const Entry* best = nullptr;
   for (const auto& en : heap_) {
     lb = std::min(lb, en.f);
-    if (std::bit_cast<double>(nodes_.payload(en.set)[3 * en.exit]) == en.g && (!best || worse(*best, en))) best = &en;
+    if (g_of(en.set, static_cast<int>(en.exit)) == en.g && (!best || worse(*best, en))) best = &en;
   }
-  if (best) {
-    std::vector<Step> steps = path_to(best->set, static_cast<int>(best->exit));
-    ObjectSet s(n_);
-    std::memcpy(s.data(), nodes_.record(best->set), sizeof(std::uint64_t) * s.words());
-    if (exact::greedy_complete(p_, s, static_cast<int>(best->exit), steps)) {
-      const double c = plan_cost(p_, steps);
-      if (c < ub) {
-        ub = c;
-        incumbent = std::move(steps);
-      }
-    }
-  }
-  r.steps = std::move(incumbent);
-  r.cost = ub;
-  r.lower_bound = std::min(lb, ub);
+  if (best) improve_from(best->set, static_cast<int>(best->exit));
+  r.steps = std::move(incumbent_);
+  r.cost = ub_;
+  r.lower_bound = std::min(lb, ub_);
   r.status = r.lower_bound >= r.cost ? Status::optimal : Status::feasible;
+  return r;
+}
+
+Result Search::run() {
+  Result r;
+  if (kit::greedy_rollout(p_, ObjectSet(n_), p_.start(), incumbent_) != kit::RolloutEnd::complete) {
+    r.status = Status::infeasible;  // paper Prop. 1: greedy is stuck iff no plan exists
+    r.lower_bound = kInf;
+    return r;
+  }
+  ub_ = plan_cost(p_, incumbent_);
+  if (n_ == 0) {
+    r.status = Status::optimal;
+    r.cost = r.lower_bound = 0.0;
+    return r;
+  }
+  open_root();
+  Entry top{};
+  while (next_open(top)) expand(top);
+  r.expanded = budget_.expanded();
+  r.stored = stored_;
+  r.peak_bytes = std::max(peak_, bytes());
+  r.stop_reason = budget_.reason();
+  if (budget_.stopped()) return finish_stopped(std::move(r));
+  // Every state with f < ub was expanded (or pruned soundly): ub is optimal.
+  r.steps = std::move(incumbent_);
+  r.cost = ub_;
+  r.lower_bound = ub_;
+  r.status = Status::optimal;
   return r;
 }
 
@@ -351,78 +363,72 @@ bool position_irrelevant(const Problem& p) {
   return true;
 }
 
-Result run_astar(const Problem& p, const ParamValues& params, const RunOptions& opt) {
-  Config cfg;
-  auto flag = [&](const char* k, bool def) {
-    auto it = params.find(k);
-    return it == params.end() ? def : it->second != 0.0;
-  };
-  cfg.exit_bound = flag("bound", true);
-  cfg.free_removal = flag("free_removal", true);
-  cfg.dominance = flag("dominance", true);
-  cfg.clustering = flag("clustering", true);
-  if (p.num_exits() > 0xffff) throw InputError("astar: at most 65535 exits are supported");
+// Limits for a search started after `spent` expansions and `clock`'s elapsed
+// time of the same run.
+Limits remaining(const Limits& lim, std::uint64_t spent, const kit::Budget& clock) {
+  Limits out = lim;
+  out.max_expansions = lim.max_expansions - std::min(lim.max_expansions, spent);
+  if (out.time_limit_s != kInf) out.time_limit_s = std::max(0.0, out.time_limit_s - clock.elapsed());
+  return out;
+}
 
+// Clustering (paper Section 5.1): with the robot position irrelevant, the
+// optimum is the sum of the components' optima. `spent` expansions were
+// already used by the probe.
+Result solve_components(const Problem& p, const std::vector<std::vector<int>>& comps, const kit::AstarConfig& cfg,
+                        const Limits& limits, std::uint64_t spent, const kit::Budget& clock) {
+  Result r;
+  r.status = Status::optimal;
+  r.cost = 0.0;
+  r.lower_bound = 0.0;
+  r.expanded = spent;
+  for (const auto& comp : comps) {
+    SubProblem sp(p, comp);
+    Result c = Search(sp, cfg, remaining(limits, r.expanded, clock)).run();
+    if (c.status == Status::infeasible) {
+      Result inf;
+      inf.status = Status::infeasible;
+      inf.lower_bound = kInf;
+      inf.expanded = r.expanded + c.expanded;
+      return inf;
+    }
+    r.expanded += c.expanded;
+    r.stored = std::max(r.stored, c.stored);
+    r.peak_bytes = std::max(r.peak_bytes, c.peak_bytes);
+    if (r.stop_reason.empty()) r.stop_reason = c.stop_reason;
+    if (c.status != Status::optimal) r.status = Status::feasible;
+    r.lower_bound += c.lower_bound;
+    for (auto st : c.steps) {
+      st.object = sp.base_index(st.object);
+      r.steps.push_back(st);
+    }
+  }
+  r.cost = plan_cost(p, r.steps);
+  r.lower_bound = std::min(r.lower_bound, r.cost);
+  return r;
+}
+
+Result run_astar(const Problem& p, const kit::AstarConfig& cfg, const RunOptions& opt) {
+  if (p.num_exits() > 0xffff) throw InputError("astar: at most 65535 exits are supported");
   std::uint64_t probe_expanded = 0;
-  exact::Budget total(opt.limits);  // wall clock from the start, probe included
+  const kit::Budget clock(opt.limits);  // wall clock from the start, probe included
   if (cfg.clustering && p.num_objects() > 1 && position_irrelevant(p)) {
     // Finding the components can cost far more than an easy search (for a
     // scene, interactions() checks groups through the oracle), so a flat
     // search with a budget of n expansions goes first; most easy instances
     // close within it (the free-removal rule collapses them).
-    {
-      Limits probe = opt.limits;
-      probe.max_expansions = std::min<std::uint64_t>(opt.limits.max_expansions, static_cast<std::uint64_t>(p.num_objects()));
-      Search s(p, cfg, probe);
-      Result r0 = s.run();
-      if (r0.status == Status::optimal || r0.status == Status::infeasible || probe.max_expansions == opt.limits.max_expansions)
-        return r0;
-      probe_expanded = r0.expanded;
-    }
+    Limits probe = opt.limits;
+    probe.max_expansions =
+        std::min<std::uint64_t>(opt.limits.max_expansions, static_cast<std::uint64_t>(p.num_objects()));
+    Result r0 = Search(p, cfg, probe).run();
+    if (r0.status == Status::optimal || r0.status == Status::infeasible ||
+        probe.max_expansions == opt.limits.max_expansions)
+      return r0;
+    probe_expanded = r0.expanded;
     const auto comps = components(p);
-    if (comps.size() > 1) {
-      // Clustering (paper Section 5.1): with the robot position irrelevant,
-      // the optimum is the sum of the components' optima.
-      Result r;
-      r.status = Status::optimal;
-      r.cost = 0.0;
-      r.lower_bound = 0.0;
-      r.expanded = probe_expanded;
-      for (const auto& comp : comps) {
-        SubProblem sp(p, comp);
-        Limits lim = opt.limits;
-        if (lim.time_limit_s != kInf) lim.time_limit_s = std::max(0.0, lim.time_limit_s - total.elapsed());
-        lim.max_expansions = opt.limits.max_expansions - std::min(opt.limits.max_expansions, r.expanded);
-        Search s(sp, cfg, lim);
-        Result c = s.run();
-        if (c.status == Status::infeasible) {
-          Result inf;
-          inf.status = Status::infeasible;
-          inf.lower_bound = kInf;
-          inf.expanded = r.expanded + c.expanded;
-          return inf;
-        }
-        r.expanded += c.expanded;
-        r.stored = std::max(r.stored, c.stored);
-        r.peak_bytes = std::max(r.peak_bytes, c.peak_bytes);
-        if (r.stop_reason.empty()) r.stop_reason = c.stop_reason;
-        if (c.status != Status::optimal) r.status = Status::feasible;
-        r.lower_bound += c.lower_bound;
-        for (auto st : c.steps) {
-          st.object = sp.base_index(st.object);
-          r.steps.push_back(st);
-        }
-      }
-      r.cost = plan_cost(p, r.steps);
-      r.lower_bound = std::min(r.lower_bound, r.cost);
-      return r;
-    }
+    if (comps.size() > 1) return solve_components(p, comps, cfg, opt.limits, probe_expanded, clock);
   }
-  Limits lim = opt.limits;
-  lim.max_expansions -= std::min(lim.max_expansions, probe_expanded);
-  if (lim.time_limit_s != kInf) lim.time_limit_s = std::max(0.0, lim.time_limit_s - total.elapsed());
-  Search s(p, cfg, lim);
-  Result r = s.run();
+  Result r = Search(p, cfg, remaining(opt.limits, probe_expanded, clock)).run();
   r.expanded += probe_expanded;
   return r;
 }
@@ -430,20 +436,11 @@ Result run_astar(const Problem& p, const ParamValues& params, const RunOptions& 
 }  // namespace
 
 SolverInfo astar_solver() {
-  return SolverInfo{
-      .name = "astar",
-      .exact = true,
-      .summary =
-          "exact best-first search over (removed set, exit) with an admissible exit-visiting bound, "
-          "reachability, clustering, dominance pruning and the free-removal rule",
-      .params = {
-          {"bound", true, 1, 0, 1, "0: sum of cheapest options; 1: also the exit-visiting bound (|E| <= 5)"},
-          {"free_removal", true, 1, 0, 1, "1: apply the free-removal rule (docs/solvers.md)"},
-          {"dominance", true, 1, 0, 1, "1: prune (S,e) dominated by (S,e') with g' + travel*(e',e) <= g"},
-          {"clustering", true, 1, 0, 1, "1: solve independent object groups apart when position is irrelevant"},
-      },
-      .run = run_astar,
-  };
+  return kit::make_solver<kit::AstarConfig>(
+      "astar", true,
+      "exact best-first search over (removed set, exit) with an admissible exit-visiting bound, "
+      "reachability, clustering, dominance pruning and the free-removal rule",
+      kit::astar_params(), run_astar);
 }
 
 }  // namespace crp

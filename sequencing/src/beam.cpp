@@ -36,165 +36,190 @@ struct Layer {
   std::vector<Back> back;
   std::size_t size() const { return exit.size(); }
   const std::uint64_t* set(std::size_t i) const { return bits.data() + i * words; }
+  void push(const ObjectSet& s, int ex, double gv, double hv, const Back& bk) {
+    bits.resize(bits.size() + words);
+    s.store_words(bits.data() + bits.size() - words);
+    exit.push_back(ex);
+    g.push_back(gv);
+    h.push_back(hv);
+    back.push_back(bk);
+  }
+  void push_from(const Layer& o, std::size_t j) {
+    bits.insert(bits.end(), o.set(j), o.set(j) + words);
+    exit.push_back(o.exit[j]);
+    g.push_back(o.g[j]);
+    h.push_back(o.h[j]);
+    back.push_back(o.back[j]);
+  }
 };
 
-std::uint64_t hash_state(const std::uint64_t* w, int words, int exit) {
-  std::uint64_t h = 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(exit);
-  for (int i = 0; i < words; ++i) {
-    h ^= w[i] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    h *= 0xff51afd7ed558ccdull;
-  }
-  return h ^ (h >> 33);
+std::uint64_t hash_state(const ObjectSet& s, int exit) {
+  return s.hash() ^ (static_cast<std::uint64_t>(exit) * 0xff51afd7ed558ccdull);
 }
 
-Result run_beam(const Problem& p, const ParamValues& pv, const RunOptions& opt) {
-  Result r;
-  const auto bounds = heur::object_bounds(p);
-  r.lower_bound = bounds.total;
-  if (!bounds.all_removable) {
-    heur::set_infeasible(r);
-    return r;
+// The search state of one run: the current layer, the survivors' back
+// pointers per layer, and the accounting of what is held.
+class Beam {
+ public:
+  Beam(const Problem& p, const heur::CheapestBound& b, const kit::BeamConfig& cfg, const Limits& lim)
+      : p_(p), b_(b), width_(cfg.width), budget_(lim), n_(p.num_objects()), words_(ObjectSet(n_).words()),
+        state_bytes_(words_ * 8u + sizeof(int) + 2 * sizeof(double) + sizeof(Back)) {
+    cur_.words = words_;
+    cur_.push(ObjectSet(n_), p.start(), 0.0, b.total, Back{});
+    history_.push_back(cur_.back);
   }
-  const int n = p.num_objects();
-  const std::size_t width = static_cast<std::size_t>(heur::param(pv, "width", 64));
-  heur::Budget budget(opt.limits);
-  const int words = (n + 63) / 64;
+  Result run();
 
-  std::vector<std::vector<Back>> history;  // survivors' back pointers, per layer
-  Layer cur;
-  cur.words = words;
-  cur.bits.assign(words, 0);
-  cur.exit.push_back(p.start());
-  cur.g.push_back(0.0);
-  cur.h.push_back(bounds.total);
-  cur.back.push_back(Back{});
-  history.push_back(cur.back);
+ private:
+  enum class Out { ok, stopped, dead_end };
+  Out expand_layer(Layer& next);
+  bool add_child(Layer& next, std::unordered_multimap<std::uint64_t, int>& index, const ObjectSet& s, int ex,
+                 double g, double h, const Back& bk);
+  Layer select(const Layer& next) const;
+  std::vector<Step> best_plan() const;
+  Result finish(Result r, Out out) const;
 
-  std::vector<Move> scratch;
-  std::vector<heur::Candidate> cand;
-  std::uint64_t history_entries = 1;
-  std::uint64_t peak_states = 1, peak_bytes = 0;
-  const std::uint64_t state_bytes = words * 8u + sizeof(int) + 2 * sizeof(double) + sizeof(Back);
+  const Problem& p_;
+  const heur::CheapestBound& b_;
+  std::size_t width_;
+  heur::Budget budget_;
+  int n_, words_;
+  std::uint64_t state_bytes_;
+  Layer cur_;
+  std::vector<std::vector<Back>> history_;  // survivors' back pointers, per layer
+  std::uint64_t history_entries_ = 1;
+  std::uint64_t peak_states_ = 1, peak_bytes_ = 0;
+  std::vector<Move> scratch_;
+  std::vector<heur::Candidate> cand_;
+};
 
-  for (int layer = 0; layer < n; ++layer) {
-    Layer next;
-    next.words = words;
-    std::unordered_multimap<std::uint64_t, int> index;
-    ObjectSet s(n);
-    for (std::size_t i = 0; i < cur.size(); ++i) {
-      if (!budget.spend()) {
-        r.expanded = budget.expanded();
-        heur::set_unknown(r, budget.reason());
-        return r;
+// Adds child (s, ex) to the next layer, or lowers the g of its duplicate.
+// Returns false when holding one more state is refused by the budget.
+bool Beam::add_child(Layer& next, std::unordered_multimap<std::uint64_t, int>& index, const ObjectSet& s, int ex,
+                     double g, double h, const Back& bk) {
+  const std::uint64_t key = hash_state(s, ex);
+  auto range = index.equal_range(key);
+  for (auto it = range.first; it != range.second; ++it) {
+    const int j = it->second;
+    if (next.exit[j] == ex && s.equals_words(next.set(j))) {
+      if (g < next.g[j]) {
+        next.g[j] = g;
+        next.back[j] = bk;
       }
-      std::copy(cur.set(i), cur.set(i) + words, s.data());
-      heur::candidates(p, s, cur.exit[i], scratch, cand);
-      if (cand.empty()) {  // a reachable dead end proves that no plan exists (Prop. 1)
-        r.expanded = budget.expanded();
-        heur::set_infeasible(r);
-        return r;
-      }
-      for (const auto& c : cand) {
-        s.add(c.move.object);
-        const double g = cur.g[i] + c.step;
-        const int ex = c.move.leave;
-        const std::uint64_t h = hash_state(s.data(), words, ex);
-        int found = -1;
-        auto range = index.equal_range(h);
-        for (auto it = range.first; it != range.second; ++it) {
-          const int j = it->second;
-          if (next.exit[j] == ex && std::equal(s.data(), s.data() + words, next.set(j))) {
-            found = j;
-            break;
-          }
-        }
-        const Back bk{static_cast<int>(i), c.move.object, c.move.option, c.move.enter, c.move.leave, c.step};
-        if (found < 0) {
-          const std::uint64_t held = cur.size() + next.size() + 1;
-          const std::uint64_t bytes = held * state_bytes + history_entries * sizeof(Back) +
-                                      index.size() * 32u;
-          peak_states = std::max(peak_states, held);
-          peak_bytes = std::max(peak_bytes, bytes);
-          if (held > opt.limits.max_states || bytes > opt.limits.max_bytes) {
-            r.expanded = budget.expanded();
-            r.stored = peak_states;
-            r.peak_bytes = peak_bytes;
-            heur::set_unknown(r, held > opt.limits.max_states ? "state-limit" : "memory-limit");
-            return r;
-          }
-          index.emplace(h, static_cast<int>(next.size()));
-          next.bits.insert(next.bits.end(), s.data(), s.data() + words);
-          next.exit.push_back(ex);
-          next.g.push_back(g);
-          next.h.push_back(cur.h[i] - bounds.min_cost[c.move.object]);
-          next.back.push_back(bk);
-        } else if (g < next.g[found]) {
-          next.g[found] = g;
-          next.back[found] = bk;
-        }
-        s.remove(c.move.object);
-      }
+      return true;
     }
-    // Keep the `width` best children by (f, g, order of first generation).
-    std::vector<int> order(next.size());
-    std::iota(order.begin(), order.end(), 0);
-    auto better = [&](int a, int b) {
-      const double fa = next.g[a] + next.h[a], fb = next.g[b] + next.h[b];
-      if (fa != fb) return fa < fb;
-      if (next.g[a] != next.g[b]) return next.g[a] < next.g[b];
-      return a < b;
-    };
-    if (order.size() > width) {
-      std::nth_element(order.begin(), order.begin() + width, order.end(), better);
-      order.resize(width);
-    }
-    std::sort(order.begin(), order.end(), better);
-    Layer kept;
-    kept.words = words;
-    for (int j : order) {
-      kept.bits.insert(kept.bits.end(), next.set(j), next.set(j) + words);
-      kept.exit.push_back(next.exit[j]);
-      kept.g.push_back(next.g[j]);
-      kept.h.push_back(next.h[j]);
-      kept.back.push_back(next.back[j]);
-    }
-    history.push_back(kept.back);
-    history_entries += kept.size();
-    cur = std::move(kept);
   }
+  const std::uint64_t held = cur_.size() + next.size();
+  const std::uint64_t fixed = history_entries_ * sizeof(Back) + index.size() * 32u;
+  peak_states_ = std::max(peak_states_, held + 1);
+  peak_bytes_ = std::max(peak_bytes_, (held + 1) * state_bytes_ + fixed);
+  if (!budget_.hold(held, held * state_bytes_ + fixed)) return false;
+  index.emplace(key, static_cast<int>(next.size()));
+  next.push(s, ex, g, h, bk);
+  return true;
+}
 
-  // Every state of the last layer is complete; take the cheapest (first in rank).
+// Expands every state of the current layer into `next` (duplicates merged).
+Beam::Out Beam::expand_layer(Layer& next) {
+  next.words = words_;
+  std::unordered_multimap<std::uint64_t, int> index;
+  ObjectSet s(n_);
+  for (std::size_t i = 0; i < cur_.size(); ++i) {
+    if (!budget_.spend(cur_.size() + next.size(), 0)) return Out::stopped;
+    s.assign_words(cur_.set(i));
+    kit::candidates(p_, s, cur_.exit[i], scratch_, cand_);
+    if (cand_.empty()) return Out::dead_end;  // a reachable dead end proves that no plan exists (Prop. 1)
+    for (const auto& c : cand_) {
+      s.add(c.move.object);
+      const Back bk{static_cast<int>(i), c.move.object, c.move.option, c.move.enter, c.move.leave, c.step};
+      const bool ok = add_child(next, index, s, c.move.leave, cur_.g[i] + c.step,
+                                cur_.h[i] - b_.min_cost[c.move.object], bk);
+      s.remove(c.move.object);
+      if (!ok) return Out::stopped;
+    }
+  }
+  return Out::ok;
+}
+
+// The `width` best children by (f, g, order of first generation), in rank order.
+Layer Beam::select(const Layer& next) const {
+  std::vector<int> order(next.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto better = [&](int a, int b) {
+    const double fa = next.g[a] + next.h[a], fb = next.g[b] + next.h[b];
+    if (fa != fb) return fa < fb;
+    if (next.g[a] != next.g[b]) return next.g[a] < next.g[b];
+    return a < b;
+  };
+  if (order.size() > width_) {
+    std::nth_element(order.begin(), order.begin() + width_, order.end(), better);
+    order.resize(width_);
+  }
+  std::sort(order.begin(), order.end(), better);
+  Layer kept;
+  kept.words = words_;
+  for (int j : order) kept.push_from(next, j);
+  return kept;
+}
+
+// Every state of the last layer is complete; the cheapest (first in rank) is the plan.
+std::vector<Step> Beam::best_plan() const {
   std::size_t best = 0;
-  for (std::size_t i = 1; i < cur.size(); ++i)
-    if (cur.g[i] < cur.g[best]) best = i;
-  std::vector<Step> steps(n);
+  for (std::size_t i = 1; i < cur_.size(); ++i)
+    if (cur_.g[i] < cur_.g[best]) best = i;
+  std::vector<Step> steps(n_);
   int idx = static_cast<int>(best);
-  for (int layer = n; layer >= 1; --layer) {
-    const Back& bk = history[layer][idx];
+  for (int layer = n_; layer >= 1; --layer) {
+    const Back& bk = history_[layer][idx];
     steps[layer - 1] = Step{bk.object, bk.option, bk.enter, bk.leave, bk.cost};
     idx = bk.parent;
   }
-  r.expanded = budget.expanded();
-  r.stored = peak_states;
-  r.peak_bytes = peak_bytes;
-  heur::set_plan(r, std::move(steps));
+  return steps;
+}
+
+Result Beam::finish(Result r, Out out) const {
+  r.expanded = budget_.expanded();
+  if (out == Out::dead_end) {
+    heur::set_infeasible(r);
+    return r;
+  }
+  r.stored = peak_states_;
+  r.peak_bytes = peak_bytes_;
+  if (out == Out::stopped) heur::set_unknown(r, budget_.reason());
+  else heur::set_plan(r, best_plan());
   return r;
+}
+
+Result Beam::run() {
+  Result r;
+  r.lower_bound = b_.total;
+  for (int layer = 0; layer < n_; ++layer) {
+    Layer next;
+    const Out out = expand_layer(next);
+    if (out != Out::ok) return finish(std::move(r), out);
+    Layer kept = select(next);
+    history_.push_back(kept.back);
+    history_entries_ += kept.size();
+    cur_ = std::move(kept);
+  }
+  return finish(std::move(r), Out::ok);
+}
+
+Result run_beam(const Problem& p, const kit::BeamConfig& cfg, const RunOptions& opt) {
+  Result r;
+  const auto bounds = kit::cheapest_bound(p);
+  if (!heur::open_result(r, bounds)) return r;
+  return Beam(p, bounds, cfg, opt.limits).run();
 }
 
 }  // namespace
 
 SolverInfo beam_solver() {
-  return SolverInfo{
-      .name = "beam",
-      .exact = false,
-      .summary =
-          "beam search over removal layers: keep the `width` best (removed set, exit) states by "
-          "g + remaining bound, merging duplicates",
-      .params = {
-          {"width", true, 64, 1, 100000, "states kept per layer"},
-      },
-      .run = run_beam,
-  };
+  return kit::make_solver<kit::BeamConfig>(
+      "beam", false,
+      "beam search over removal layers: keep the `width` best (removed set, exit) states by "
+      "g + remaining bound, merging duplicates",
+      kit::beam_params(), run_beam);
 }
 
 }  // namespace crp

@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstring>
 #include <stdexcept>
 
 namespace crp {
@@ -25,14 +24,11 @@ void set_cost(std::uint64_t* payload, int e, double c) { payload[e] = std::bit_c
 
 // Recovers the steps reaching (set `key` of size k, exit e) with cost J by
 // walking back through layers k-1, ..., 0.
-std::vector<Step> backtrack(const Problem& p, const std::vector<SetTable>& layers, int words,
-                            const std::uint64_t* key, int k, int e, double J) {
+std::vector<Step> backtrack(const Problem& p, const std::vector<SetTable>& layers, ObjectSet cur, int k, int e,
+                            double J) {
   const int n = p.num_objects();
   const int E = p.num_exits();
   std::vector<Step> rev;
-  ObjectSet cur(n);
-  std::memcpy(cur.data(), key, sizeof(std::uint64_t) * cur.words());
-  std::vector<std::uint64_t> prev_key(words, 0);
   std::vector<Move> moves;
   while (k > 0) {
     bool found = false;
@@ -40,9 +36,7 @@ std::vector<Step> backtrack(const Problem& p, const std::vector<SetTable>& layer
       if (!cur.has(j)) continue;
       ObjectSet prev = cur;
       prev.remove(j);
-      std::fill(prev_key.begin(), prev_key.end(), 0);
-      std::memcpy(prev_key.data(), prev.data(), sizeof(std::uint64_t) * prev.words());
-      const std::int64_t id = layers[k - 1].find(prev_key.data());
+      const std::int64_t id = layers[k - 1].find(prev);
       if (id < 0) continue;
       const std::uint64_t* pay = layers[k - 1].payload(static_cast<std::uint64_t>(id));
       moves.clear();
@@ -70,129 +64,123 @@ std::vector<Step> backtrack(const Problem& p, const std::vector<SetTable>& layer
   return rev;
 }
 
-Result run_dp(const Problem& p, const ParamValues&, const RunOptions& opt) {
-  Result r;
-  const int n = p.num_objects();
-  const int E = p.num_exits();
-  const int W = std::max(1, (n + 63) / 64);
-  exact::Budget budget(opt.limits);
+// The layered dynamic program of one run.
+class Dp {
+ public:
+  Dp(const Problem& p, const Limits& lim)
+      : p_(p), n_(p.num_objects()), E_(p.num_exits()), budget_(lim, 256), cur_(n_), next_(n_) {}
+  Result run();
 
-  // Feasibility first: by monotonicity, greedy removal of anything available
-  // reaches the full set iff some plan exists (paper Prop. 1).
-  std::vector<Step> greedy;
-  if (!exact::greedy_complete(p, ObjectSet(n), p.start(), greedy)) {
-    r.status = Status::infeasible;
-    r.lower_bound = kInf;
-    return r;
-  }
-  if (n == 0) {
-    r.status = Status::optimal;
-    r.cost = r.lower_bound = 0.0;
-    return r;
-  }
-  const exact::BoundModel bounds(p, true);
+ private:
+  void open_root();
+  bool expand_layer(int k, SetTable& next);
+  void expand_set(const SetTable& layer, std::uint64_t id, SetTable& next);
+  Result finish_optimal(Result r) const;
+  Result finish_stopped(Result r, int k, const std::vector<Step>& greedy) const;
 
-  std::vector<SetTable> layers;
-  layers.reserve(n + 1);
-  layers.emplace_back(W, E);
-  std::vector<std::uint64_t> key(W, 0), next_key(W, 0);
-  {
-    bool ins = false;
-    const auto id = layers[0].insert(key.data(), &ins);
-    std::uint64_t* pay = layers[0].payload(id);
-    for (int e = 0; e < E; ++e) set_cost(pay, e, kInf);
-    set_cost(pay, p.start(), 0.0);
-  }
-  std::uint64_t stored = 1, done_bytes = layers[0].bytes(), peak = done_bytes;
-  std::string stop;
-  ObjectSet cur(n);
-  std::vector<Move> moves;
-  int k = 0;  // layers[k] is complete
-  for (; k < n && stop.empty(); ++k) {
-    SetTable next(W, E);
-    const SetTable& layer = layers[k];
-    for (std::uint64_t id = 0; id < layer.size() && stop.empty(); ++id) {
-      const std::uint64_t* rec = layer.record(id);
-      std::memcpy(cur.data(), rec, sizeof(std::uint64_t) * cur.words());
-      const std::uint64_t* pay = rec + W;
-      moves.clear();
-      p.available(cur, moves);
-      for (int e = 0; e < E; ++e) {
-        const double J = cost_of(pay, e);
-        if (J == kInf) continue;
-        const std::uint64_t bytes = done_bytes + next.bytes();
-        peak = std::max(peak, bytes);
-        stop = budget.check(r.expanded, stored, bytes);
-        if (!stop.empty()) break;
-        ++r.expanded;
-        for (const auto& m : moves) {
-          std::memcpy(next_key.data(), rec, sizeof(std::uint64_t) * W);
-          exact::set_bit(next_key.data(), m.object);
-          bool ins = false;
-          const auto nid = next.insert(next_key.data(), &ins);
-          std::uint64_t* npay = next.payload(nid);
-          if (ins)
-            for (int x = 0; x < E; ++x) set_cost(npay, x, kInf);
-          const double c = J + p.travel(e, m.enter) + m.cost;
-          const double old = cost_of(npay, m.leave);
-          if (c < old) {
-            if (old == kInf) ++stored;
-            set_cost(npay, m.leave, c);
-          }
-        }
+  const Problem& p_;
+  int n_, E_;
+  kit::Budget budget_;
+  std::vector<SetTable> layers_;
+  ObjectSet cur_, next_;
+  std::vector<Move> moves_;
+  std::uint64_t stored_ = 1, done_bytes_ = 0, peak_ = 0;
+};
+
+void Dp::open_root() {
+  layers_.reserve(n_ + 1);
+  layers_.emplace_back(n_, E_);
+  bool ins = false;
+  const auto id = layers_[0].insert(cur_, &ins);
+  std::uint64_t* pay = layers_[0].payload(id);
+  for (int e = 0; e < E_; ++e) set_cost(pay, e, kInf);
+  set_cost(pay, p_.start(), 0.0);
+  done_bytes_ = peak_ = layers_[0].bytes();
+}
+
+// Expands every (set, exit) state of record `id` into the next layer.
+void Dp::expand_set(const SetTable& layer, std::uint64_t id, SetTable& next) {
+  layer.read_key(id, cur_);
+  const std::uint64_t* pay = layer.payload(id);
+  moves_.clear();
+  p_.available(cur_, moves_);
+  for (int e = 0; e < E_; ++e) {
+    const double J = cost_of(pay, e);
+    if (J == kInf) continue;
+    const std::uint64_t bytes = done_bytes_ + next.bytes();
+    peak_ = std::max(peak_, bytes);
+    if (!budget_.spend(stored_, bytes)) return;
+    for (const auto& m : moves_) {
+      next_ = cur_;
+      next_.add(m.object);
+      bool ins = false;
+      const auto nid = next.insert(next_, &ins);
+      std::uint64_t* npay = next.payload(nid);
+      if (ins)
+        for (int x = 0; x < E_; ++x) set_cost(npay, x, kInf);
+      const double c = J + p_.travel(e, m.enter) + m.cost;
+      const double old = cost_of(npay, m.leave);
+      if (c < old) {
+        if (old == kInf) ++stored_;
+        set_cost(npay, m.leave, c);
       }
     }
-    if (!stop.empty()) {
-      peak = std::max(peak, done_bytes + next.bytes());
-      break;  // layers[k] stays the last complete layer
-    }
-    next.shrink();
-    peak = std::max(peak, done_bytes + next.bytes());
-    layers.push_back(std::move(next));
-    done_bytes += layers.back().bytes();
-    if (layers.back().size() == 0) {  // cannot happen after a successful greedy run
-      r.status = Status::infeasible;
-      r.lower_bound = kInf;
-      return r;
-    }
   }
-  r.stored = stored;
-  r.peak_bytes = peak;
-  r.stop_reason = stop;
+}
 
-  if (stop.empty()) {
-    // layers[n] holds the full set; the optimum is its best exit.
-    const SetTable& last = layers[n];
-    const std::uint64_t* pay = last.payload(0);
-    int best_e = -1;
-    for (int e = 0; e < E; ++e)
-      if (cost_of(pay, e) != kInf && (best_e < 0 || cost_of(pay, e) < cost_of(pay, best_e))) best_e = e;
-    r.steps = backtrack(p, layers, W, last.record(0), n, best_e, cost_of(pay, best_e));
-    r.cost = plan_cost(p, r.steps);
-    r.lower_bound = r.cost;
-    r.status = Status::optimal;
-    return r;
+// Builds layer k + 1 from layer k; false when the budget stopped it (layer k
+// then stays the last complete layer).
+bool Dp::expand_layer(int k, SetTable& next) {
+  const SetTable& layer = layers_[k];
+  for (std::uint64_t id = 0; id < layer.size() && !budget_.stopped(); ++id) expand_set(layer, id, next);
+  if (budget_.stopped()) {
+    peak_ = std::max(peak_, done_bytes_ + next.bytes());
+    return false;
   }
+  next.shrink();
+  peak_ = std::max(peak_, done_bytes_ + next.bytes());
+  return true;
+}
 
-  // Stopped while expanding layer k: layer k is complete, so every plan
-  // passes through one of its states and min (J + bound) is a lower bound.
-  // The full bound (never below the simple one) is evaluated only where it
-  // could still lower the minimum and, under a time limit, only while less
-  // than 5% extra time has been used; elsewhere the simple bound stands in.
-  const SetTable& layer = layers[k];
-  const double limit = opt.limits.time_limit_s;
+// layers[n] holds the full set; the optimum is its best exit.
+Result Dp::finish_optimal(Result r) const {
+  const SetTable& last = layers_[n_];
+  const std::uint64_t* pay = last.payload(0);
+  int best_e = -1;
+  for (int e = 0; e < E_; ++e)
+    if (cost_of(pay, e) != kInf && (best_e < 0 || cost_of(pay, e) < cost_of(pay, best_e))) best_e = e;
+  ObjectSet full(n_);
+  last.read_key(0, full);
+  r.steps = backtrack(p_, layers_, full, n_, best_e, cost_of(pay, best_e));
+  r.cost = plan_cost(p_, r.steps);
+  r.lower_bound = r.cost;
+  r.status = Status::optimal;
+  return r;
+}
+
+// Stopped while expanding layer k: layer k is complete, so every plan
+// passes through one of its states and min (J + bound) is a lower bound.
+// The full bound (never below the simple one) is evaluated only where it
+// could still lower the minimum and, under a time limit, only while less
+// than 5% extra time has been used; elsewhere the simple bound stands in.
+Result Dp::finish_stopped(Result r, int k, const std::vector<Step>& greedy) const {
+  const exact::BoundModel bounds(p_, true);
+  const SetTable& layer = layers_[k];
+  const double limit = budget_.limits().time_limit_s;
   double lb = kInf, best_f = kInf;
   std::int64_t best_id = -1;
   int best_e = -1;
   bool full = true;
+  ObjectSet s(n_);
   for (std::uint64_t id = 0; id < layer.size(); ++id) {
-    if (full && limit != kInf && (id & 1023) == 0 && budget.elapsed() > 1.05 * limit) full = false;
+    if (full && limit != kInf && (id & 1023) == 0 && budget_.elapsed() > 1.05 * limit) full = false;
     const std::uint64_t* pay = layer.payload(id);
-    const double h0 = bounds.simple(layer.record(id));
-    for (int e = 0; e < E; ++e) {
+    layer.read_key(id, s);
+    const double h0 = bounds.simple(s);
+    for (int e = 0; e < E_; ++e) {
       const double J = cost_of(pay, e);
       if (J == kInf || J + h0 >= lb) continue;
-      const double f = full ? J + bounds.lower_bound(layer.record(id), e) : J + h0;
+      const double f = full ? J + bounds.lower_bound(s, e) : J + h0;
       lb = std::min(lb, f);
       if (f < best_f) {
         best_f = f;
@@ -202,15 +190,13 @@ Result run_dp(const Problem& p, const ParamValues&, const RunOptions& opt) {
     }
   }
   r.steps = greedy;
-  r.cost = plan_cost(p, greedy);
+  r.cost = plan_cost(p_, greedy);
   if (best_id >= 0) {
     const auto id = static_cast<std::uint64_t>(best_id);
-    std::vector<Step> steps =
-        backtrack(p, layers, W, layer.record(id), k, best_e, cost_of(layer.payload(id), best_e));
-    ObjectSet s(n);
-    std::memcpy(s.data(), layer.record(id), sizeof(std::uint64_t) * s.words());
-    if (exact::greedy_complete(p, s, best_e, steps)) {
-      const double c = plan_cost(p, steps);
+    layer.read_key(id, s);
+    std::vector<Step> steps = backtrack(p_, layers_, s, k, best_e, cost_of(layer.payload(id), best_e));
+    if (kit::greedy_rollout(p_, s, best_e, steps) == kit::RolloutEnd::complete) {
+      const double c = plan_cost(p_, steps);
       if (c < r.cost) {
         r.cost = c;
         r.steps = std::move(steps);
@@ -222,17 +208,51 @@ Result run_dp(const Problem& p, const ParamValues&, const RunOptions& opt) {
   return r;
 }
 
+Result Dp::run() {
+  Result r;
+  // Feasibility first: by monotonicity, greedy removal of anything available
+  // reaches the full set iff some plan exists (paper Prop. 1).
+  std::vector<Step> greedy;
+  if (kit::greedy_rollout(p_, ObjectSet(n_), p_.start(), greedy) != kit::RolloutEnd::complete) {
+    r.status = Status::infeasible;
+    r.lower_bound = kInf;
+    return r;
+  }
+  if (n_ == 0) {
+    r.status = Status::optimal;
+    r.cost = r.lower_bound = 0.0;
+    return r;
+  }
+  open_root();
+  int k = 0;  // layers_[k] is complete
+  for (; k < n_; ++k) {
+    SetTable next(n_, E_);
+    if (!expand_layer(k, next)) break;
+    layers_.push_back(std::move(next));
+    done_bytes_ += layers_.back().bytes();
+    if (layers_.back().size() == 0) {  // cannot happen after a successful greedy run
+      r.status = Status::infeasible;
+      r.lower_bound = kInf;
+      return r;
+    }
+  }
+  r.expanded = budget_.expanded();
+  r.stored = stored_;
+  r.peak_bytes = peak_;
+  r.stop_reason = budget_.reason();
+  return budget_.stopped() ? finish_stopped(std::move(r), k, greedy) : finish_optimal(std::move(r));
+}
+
+Result run_dp(const Problem& p, const kit::DpConfig&, const RunOptions& opt) { return Dp(p, opt.limits).run(); }
+
 }  // namespace
 
 SolverInfo dp_solver() {
-  return SolverInfo{
-      .name = "dp",
-      .exact = true,
-      .summary =
-          "exact forward dynamic programming over reachable removal sets, paper Eq. (1)/(2); "
-          "layers of (set, exit) costs in flat arenas, plan by backtracking",
-      .run = run_dp,
-  };
+  return kit::make_solver<kit::DpConfig>(
+      "dp", true,
+      "exact forward dynamic programming over reachable removal sets, paper Eq. (1)/(2); "
+      "layers of (set, exit) costs in flat arenas, plan by backtracking",
+      kit::dp_params(), run_dp);
 }
 
 }  // namespace crp

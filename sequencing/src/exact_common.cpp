@@ -1,7 +1,6 @@
 // Shared machinery of the exact solvers dp and astar (paper Sections 5.1 and
-// 5.3): the flat-arena set table, the admissible bounds and free-removal
-// thresholds derived in docs/solvers.md, the greedy rollout that proves
-// infeasibility by monotonicity (paper Prop. 1), and limit bookkeeping.
+// 5.3): the flat-arena set table, and the exit-visiting bound and
+// free-removal thresholds derived in docs/solvers.md.
 #include "exact_common.hpp"
 
 #include <algorithm>
@@ -17,27 +16,11 @@ constexpr std::uint64_t kFirstBlock = 64;
 constexpr int kDoublings = 10;                                            // 64 .. 65536
 constexpr std::uint64_t kBigBlock = kFirstBlock << kDoublings;             // 65536
 constexpr std::uint64_t kSmallTotal = kFirstBlock * ((1u << (kDoublings + 1)) - 1);  // 131008
-
-std::uint64_t mix(std::uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ULL;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return x;
-}
 }  // namespace
 
-SetTable::SetTable(int key_words, int payload_words)
-    : key_words_(key_words), rec_words_(key_words + payload_words) {
+SetTable::SetTable(int num_objects, int payload_words)
+    : key_words_(ObjectSet(num_objects).words()), rec_words_(key_words_ + payload_words) {
   index_.assign(64, 0);
-}
-
-bool SetTable::same(std::uint64_t id, const std::uint64_t* key) const {
-  const std::uint64_t* r = locate(id);
-  for (int i = 0; i < key_words_; ++i)
-    if (r[i] != key[i]) return false;
-  return true;
 }
 
 std::uint64_t* SetTable::locate(std::uint64_t id) const {
@@ -52,23 +35,17 @@ std::uint64_t* SetTable::locate(std::uint64_t id) const {
   return blocks_[b].get() + off * rec_words_;
 }
 
-std::uint64_t SetTable::hash(const std::uint64_t* key) const {
-  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-  for (int i = 0; i < key_words_; ++i) h = mix(h ^ key[i]) + static_cast<std::uint64_t>(i);
-  return h;
-}
-
 std::uint64_t SetTable::slot_of(std::uint64_t h, std::uint64_t cap) const {
   return static_cast<std::uint64_t>((static_cast<unsigned __int128>(h) * cap) >> 64);
 }
 
-std::int64_t SetTable::find(const std::uint64_t* key) const {
+std::int64_t SetTable::find(const ObjectSet& key) const {
   const std::uint64_t cap = index_.size();
-  std::uint64_t s = slot_of(hash(key), cap);
+  std::uint64_t s = slot_of(key.hash(), cap);
   while (true) {
     const std::uint32_t v = index_[s];
     if (v == 0) return -1;
-    if (same(v - 1, key)) return static_cast<std::int64_t>(v - 1);
+    if (key.equals_words(locate(v - 1))) return static_cast<std::int64_t>(v - 1);
     if (++s == cap) s = 0;
   }
 }
@@ -76,7 +53,7 @@ std::int64_t SetTable::find(const std::uint64_t* key) const {
 void SetTable::rebuild_index(std::uint64_t new_cap) {
   std::vector<std::uint32_t> idx(new_cap, 0);
   for (std::uint64_t id = 0; id < size_; ++id) {
-    std::uint64_t s = slot_of(hash(locate(id)), new_cap);
+    std::uint64_t s = slot_of(hash_record(id), new_cap);
     while (idx[s] != 0)
       if (++s == new_cap) s = 0;
     idx[s] = static_cast<std::uint32_t>(id + 1);
@@ -84,14 +61,13 @@ void SetTable::rebuild_index(std::uint64_t new_cap) {
   index_.swap(idx);
 }
 
-std::uint32_t SetTable::insert(const std::uint64_t* key, bool* inserted) {
+std::uint32_t SetTable::insert(const ObjectSet& key, bool* inserted) {
   const std::uint64_t cap = index_.size();
-  std::uint64_t s = slot_of(hash(key), cap);
-  const std::size_t kb = sizeof(std::uint64_t) * key_words_;
+  std::uint64_t s = slot_of(key.hash(), cap);
   while (true) {
     const std::uint32_t v = index_[s];
     if (v == 0) break;
-    if (same(v - 1, key)) {
+    if (key.equals_words(locate(v - 1))) {
       *inserted = false;
       return v - 1;
     }
@@ -107,7 +83,7 @@ std::uint32_t SetTable::insert(const std::uint64_t* key, bool* inserted) {
     allocated_ += c;
   }
   std::uint64_t* r = locate(id);
-  std::memcpy(r, key, kb);
+  key.store_words(r);
   std::memset(r + key_words_, 0, sizeof(std::uint64_t) * (rec_words_ - key_words_));
   index_[s] = static_cast<std::uint32_t>(id + 1);
   ++size_;
@@ -141,19 +117,17 @@ std::uint64_t SetTable::bytes() const {
 // ============================================================ bounds ===
 
 BoundModel::BoundModel(const Problem& p, bool use_exit_bound)
-    : n_(p.num_objects()), e_(p.num_exits()), words_((p.num_objects() + 63) / 64) {
+    : n_(p.num_objects()), e_(p.num_exits()), cheap_(kit::cheapest_bound(p)) {
   use_exits_ = use_exit_bound && e_ > 1 && e_ <= kMaxBoundExits;
   t_.assign(e_, std::vector<double>(e_, 0.0));
   for (int i = 0; i < e_; ++i)
     for (int j = 0; j < e_; ++j) t_[i][j] = p.travel(i, j);
-  cheapest_.assign(n_, kInf);
   free_thr_.assign(n_, kInf);
   const int subsets = use_exits_ ? (1 << e_) : 1;
   min_in_.assign(static_cast<std::size_t>(n_) * subsets, kInf);
   moving_.assign(n_, {});
   for (int k = 0; k < n_; ++k) {
     for (const auto& b : p.bounds(k)) {
-      cheapest_[k] = std::min(cheapest_[k], b.cost);
       free_thr_[k] = std::min(free_thr_[k], b.cost - t_[b.enter][b.leave]);
       if (use_exits_) {
         for (int v = 0; v < subsets; ++v)
@@ -168,14 +142,7 @@ BoundModel::BoundModel(const Problem& p, bool use_exit_bound)
   }
 }
 
-double BoundModel::simple(const std::uint64_t* removed) const {
-  double s = 0.0;
-  for (int k = 0; k < n_; ++k)
-    if (!has_bit(removed, k)) s += cheapest_[k];
-  return s;
-}
-
-double BoundModel::lower_bound(const std::uint64_t* removed, int exit) const {
+double BoundModel::lower_bound(const ObjectSet& removed, int exit) const {
   const double base = simple(removed);
   if (!use_exits_) return base;
   const int E = e_;
@@ -186,7 +153,7 @@ double BoundModel::lower_bound(const std::uint64_t* removed, int exit) const {
   int nrem = 0;
   std::vector<int> many;
   for (int k = 0; k < n_; ++k) {
-    if (has_bit(removed, k)) continue;
+    if (removed.has(k)) continue;
     const double* m = &min_in_[static_cast<std::size_t>(k) * subsets];
     for (int v = 0; v < subsets; ++v) sum[v] += m[v];
     if (moving_[k].empty()) continue;
@@ -237,54 +204,6 @@ double BoundModel::lower_bound(const std::uint64_t* removed, int exit) const {
     h = std::min(h, walk + sum[v]);
   }
   return std::max(base, h);
-}
-
-// ============================================================ helpers ===
-
-bool greedy_complete(const Problem& p, ObjectSet removed, int exit, std::vector<Step>& steps) {
-  const int n = p.num_objects();
-  int left = n - removed.count();
-  std::vector<Move> moves;
-  while (left > 0) {
-    moves.clear();
-    p.available(removed, moves);
-    const Move* best = nullptr;
-    double best_c = kInf;
-    for (const auto& m : moves) {
-      const double c = p.travel(exit, m.enter) + m.cost;
-      if (!best || c < best_c ||
-          (c == best_c && (m.object < best->object || (m.object == best->object && m.option < best->option)))) {
-        best = &m;
-        best_c = c;
-      }
-    }
-    if (!best) return false;
-    steps.push_back(Step{best->object, best->option, best->enter, best->leave, best_c});
-    removed.add(best->object);
-    exit = best->leave;
-    --left;
-  }
-  return true;
-}
-
-Budget::Budget(const Limits& lim) : lim_(lim), t0_(std::chrono::steady_clock::now()) {}
-
-double Budget::elapsed() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-}
-
-std::string Budget::check(std::uint64_t expanded, std::uint64_t stored, std::uint64_t bytes) {
-  if (expanded >= lim_.max_expansions) return "expansion-limit";
-  if (stored >= lim_.max_states) return "state-limit";
-  if (bytes >= lim_.max_bytes) return "memory-limit";
-  if (lim_.time_limit_s != kInf) {
-    if (timed_out_) return "time-limit";
-    if ((++calls_ & 255) == 0 && elapsed() >= lim_.time_limit_s) {
-      timed_out_ = true;
-      return "time-limit";
-    }
-  }
-  return "";
 }
 
 }  // namespace crp::exact

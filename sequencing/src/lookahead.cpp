@@ -17,7 +17,7 @@ namespace {
 
 struct Horizon {
   const Problem& p;
-  const heur::ObjectBounds& b;
+  const heur::CheapestBound& b;
   heur::Budget& budget;
   bool use_estimate = false;
   int depth = 1;
@@ -32,7 +32,7 @@ struct Horizon {
   std::size_t peak_candidates = 0;
   enum class Out { ok, stopped, dead_end } out = Out::ok;
 
-  Horizon(const Problem& p_, const heur::ObjectBounds& b_, heur::Budget& bud)
+  Horizon(const Problem& p_, const heur::CheapestBound& b_, heur::Budget& bud)
       : p(p_), b(b_), budget(bud), set(p_.num_objects()) {
     by_cost.resize(p.num_objects());
     std::iota(by_cost.begin(), by_cost.end(), 0);
@@ -53,16 +53,25 @@ struct Horizon {
     return s;
   }
 
+  // Candidates held on the levels above depth d, and their bytes.
+  std::size_t held_above(int d) const {
+    std::size_t held = 0;
+    for (int i = 0; i < d; ++i) held += level[i].size();
+    return held;
+  }
+  std::uint64_t bytes_of(std::size_t held) const {
+    return held * sizeof(heur::Candidate) + static_cast<std::uint64_t>(p.num_objects()) * sizeof(Step);
+  }
+
   void dfs(int d, int exit, double g) {
-    if (!budget.spend()) {
+    const std::size_t above = held_above(d);
+    if (!budget.spend(above, bytes_of(above))) {
       out = Out::stopped;
       return;
     }
     auto& cand = level[d];
-    heur::candidates(p, set, exit, scratch, cand);
-    std::size_t held = 0;
-    for (int i = 0; i <= d; ++i) held += level[i].size();
-    peak_candidates = std::max(peak_candidates, held);
+    kit::candidates(p, set, exit, scratch, cand);
+    peak_candidates = std::max(peak_candidates, above + cand.size());
     if (cand.empty()) {  // objects remain (d < depth) and nothing is available
       out = Out::dead_end;
       return;
@@ -94,19 +103,15 @@ struct Horizon {
   }
 };
 
-Result run_lookahead(const Problem& p, const ParamValues& pv, const RunOptions& opt) {
+Result run_lookahead(const Problem& p, const kit::LookaheadConfig& cfg, const RunOptions& opt) {
   Result r;
-  const auto bounds = heur::object_bounds(p);
-  r.lower_bound = bounds.total;
-  if (!bounds.all_removable) {
-    heur::set_infeasible(r);
-    return r;
-  }
+  const auto bounds = kit::cheapest_bound(p);
+  if (!heur::open_result(r, bounds)) return r;
   const int n = p.num_objects();
-  const int k = static_cast<int>(heur::param(pv, "k", 3));
+  const int k = cfg.k;
   heur::Budget budget(opt.limits);
   Horizon hz(p, bounds, budget);
-  hz.use_estimate = heur::param(pv, "estimate", 1) != 0;
+  hz.use_estimate = cfg.estimate;
   hz.level.resize(std::max(1, k));
   hz.h_now = bounds.total;
   int exit = p.start();
@@ -124,14 +129,14 @@ Result run_lookahead(const Problem& p, const ParamValues& pv, const RunOptions& 
       return r;
     }
     const heur::Candidate c = hz.level[0][hz.best_first];
-    steps.push_back(heur::to_step(c));
+    steps.push_back(kit::to_step(c));
     hz.set.add(c.move.object);
     hz.h_now -= bounds.min_cost[c.move.object];
     exit = c.move.leave;
   }
   r.expanded = budget.expanded();
   r.stored = hz.peak_candidates;
-  r.peak_bytes = hz.peak_candidates * sizeof(heur::Candidate) + n * sizeof(Step);
+  r.peak_bytes = hz.bytes_of(hz.peak_candidates);
   heur::set_plan(r, std::move(steps));
   return r;
 }
@@ -139,19 +144,11 @@ Result run_lookahead(const Problem& p, const ParamValues& pv, const RunOptions& 
 }  // namespace
 
 SolverInfo lookahead_solver() {
-  return SolverInfo{
-      .name = "lookahead",
-      .exact = false,
-      .summary =
-          "multi-step best-first (paper Sec. 5.2): search all k-step sequences, commit the first "
-          "move of the best, repeat",
-      .params = {
-          {"k", true, 3, 1, 6, "search depth (horizon) in removals"},
-          {"estimate", true, 1, 0, 1,
-           "cost-to-go added at the horizon: 0 none (paper), 1 admissible remaining bound"},
-      },
-      .run = run_lookahead,
-  };
+  return kit::make_solver<kit::LookaheadConfig>(
+      "lookahead", false,
+      "multi-step best-first (paper Sec. 5.2): search all k-step sequences, commit the first "
+      "move of the best, repeat",
+      kit::lookahead_params(), run_lookahead);
 }
 
 }  // namespace crp

@@ -77,6 +77,35 @@ class ObjectSet {
   std::uint64_t* data() { return w_.data(); }
   bool operator==(const ObjectSet& o) const { return n_ == o.n_ && w_ == o.w_; }
 
+  // Word-level access for solvers that keep sets in flat tables of words()
+  // 64-bit words each (sequencing/src/exact_common.hpp, beam.cpp).
+  void assign_words(const std::uint64_t* w) {
+    for (std::size_t i = 0; i < w_.size(); ++i) w_[i] = w[i];
+  }
+  void store_words(std::uint64_t* w) const {
+    for (std::size_t i = 0; i < w_.size(); ++i) w[i] = w_[i];
+  }
+  bool equals_words(const std::uint64_t* w) const {
+    for (std::size_t i = 0; i < w_.size(); ++i)
+      if (w_[i] != w[i]) return false;
+    return true;
+  }
+  // A well-mixed hash of `words` words (splitmix64 finaliser per word).
+  static std::uint64_t hash_words(const std::uint64_t* w, int words) {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (int i = 0; i < words; ++i) {
+      std::uint64_t x = h ^ w[i];
+      x ^= x >> 30;
+      x *= 0xbf58476d1ce4e5b9ULL;
+      x ^= x >> 27;
+      x *= 0x94d049bb133111ebULL;
+      x ^= x >> 31;
+      h = x + static_cast<std::uint64_t>(i);
+    }
+    return h;
+  }
+  std::uint64_t hash() const { return hash_words(w_.data(), words()); }
+
  private:
   int n_ = 0;
   std::vector<std::uint64_t> w_;

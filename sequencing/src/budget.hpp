@@ -1,0 +1,52 @@
+// The one run budget of every solver (docs/solvers.md "Limits and what they
+// return"; docs/heuristics.md): each limit of crp::Limits is honoured by the
+// same rule in dp, astar and the Section 5.2 heuristics. A solver calls
+// spend() before each expansion (its own unit, documented in the solver)
+// with the states and bytes it holds at that moment; a limit L on a quantity
+// q is hit when q >= L. Once hit, the budget stays spent and reason() names
+// the limit with the stop_reason strings of crp::Result. Not a public header.
+#pragma once
+
+#include <crp/solver.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+namespace crp::kit {
+
+class Budget {
+ public:
+  // The wall clock is read on the first check and then on every
+  // `clock_every`-th one (the exact solvers expand cheap states and pass 256;
+  // the heuristics read it at every check). Counted limits are exact.
+  explicit Budget(const Limits& lim, unsigned clock_every = 1);
+
+  // Checks every limit against the expansions spent so far and the given
+  // holdings; returns false (and sets reason()) when one is hit, otherwise
+  // counts one expansion and returns true. Order: expansions, states, bytes,
+  // time.
+  bool spend(std::uint64_t stored = 0, std::uint64_t bytes = 0);
+  // The state and byte caps alone, for growth inside an expansion (no
+  // expansion counted, no clock read).
+  bool hold(std::uint64_t stored, std::uint64_t bytes);
+
+  std::uint64_t expanded() const { return expanded_; }
+  bool stopped() const { return !reason_.empty(); }
+  const std::string& reason() const { return reason_; }
+  double elapsed() const;
+  const Limits& limits() const { return lim_; }
+
+ private:
+  bool hit(std::uint64_t stored, std::uint64_t bytes);
+  bool over_caps(std::uint64_t stored, std::uint64_t bytes);
+
+  Limits lim_;
+  unsigned clock_every_ = 1;
+  std::chrono::steady_clock::time_point t0_;
+  std::uint64_t expanded_ = 0;
+  std::uint64_t checks_ = 0;
+  std::string reason_;
+};
+
+}  // namespace crp::kit
