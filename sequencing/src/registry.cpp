@@ -1,6 +1,7 @@
 // The one solver registry (paper Section 5's algorithms behind one interface).
-// Each solver declares its parameters once; that table drives `crp solvers`,
-// the parsing of `--solver name:k=v,...` and every range check.
+// Each solver declares its parameters once (configs.hpp); that table drives
+// `crp solvers`, the parsing of `--solver name:k=v,...`, every range check
+// and the typed config the solver receives.
 #include "solvers.hpp"
 
 #include <chrono>

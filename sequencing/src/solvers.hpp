@@ -1,6 +1,7 @@
 // Internal: the factory of every registered solver (paper Section 5). The
-// registry (registry.cpp) calls these in a fixed order; each solver file
-// declares its parameters once, in the ParamSpec table it returns.
+// registry (registry.cpp) calls these in a fixed order; each solver's
+// parameters are declared once, as a typed config in configs.hpp, and its
+// factory turns that table into the ParamSpec list (params.hpp).
 #pragma once
 #include <crp/solver.hpp>
 

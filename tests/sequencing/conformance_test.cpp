@@ -1,7 +1,7 @@
 // Conformance of every registered solver against the brute-force reference
 // (tests/sequencing/brute_force.hpp) on 1200 seeded random instances with
 // n = 1..8, 1-3 exits, 1-3 options per object and random requirements, some
-// with requirement cycles (issue 2, "Checking"). Exact solvers must match the
+// with requirement cycles (docs/formats.md). Exact solvers must match the
 // reference exactly (status, and cost within 1e-9 relative); every other
 // solver must report infeasibility where the reference does, and otherwise a
 // plan whose replayed cost equals its reported cost and is >= the optimum.
