@@ -17,14 +17,10 @@
 namespace crp {
 namespace {
 
-// How a state was reached: its parent in the previous layer and the move.
+// How a state was reached: its parent in the previous layer and the step.
 struct Back {
   int parent = -1;
-  int object = 0;
-  int option = 0;
-  int enter = 0;
-  int leave = 0;
-  double cost = 0.0;
+  Step step;
 };
 
 struct Layer {
@@ -131,7 +127,7 @@ Beam::Out Beam::expand_layer(Layer& next) {
     if (cand_.empty()) return Out::dead_end;  // a reachable dead end proves that no plan exists (Prop. 1)
     for (const auto& c : cand_) {
       s.add(c.move.object);
-      const Back bk{static_cast<int>(i), c.move.object, c.move.option, c.move.enter, c.move.leave, c.step};
+      const Back bk{static_cast<int>(i), kit::to_step(c)};
       const bool ok = add_child(next, index, s, c.move.leave, cur_.g[i] + c.step,
                                 cur_.h[i] - b_.min_cost[c.move.object], bk);
       s.remove(c.move.object);
@@ -171,7 +167,7 @@ std::vector<Step> Beam::best_plan() const {
   int idx = static_cast<int>(best);
   for (int layer = n_; layer >= 1; --layer) {
     const Back& bk = history_[layer][idx];
-    steps[layer - 1] = Step{bk.object, bk.option, bk.enter, bk.leave, bk.cost};
+    steps[layer - 1] = bk.step;
     idx = bk.parent;
   }
   return steps;
