@@ -78,7 +78,7 @@ int run_solve(const SolveArgs& a, CLI::App* sub) {
   auto t0 = std::chrono::steady_clock::now();
   geo::SceneProblem p(s);
   double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  Result r = solve(p, choice, opt);
+  Result r = solve(geo::ClusteredProblem(p), choice, opt);
   json plan = geo::scene_plan_to_json(p, choice, opt, r);
   auto st = p.stats();
   plan["oracle"] = {{"build_s", build_s},     {"queries", st.queries}, {"cache_hits", st.cache_hits},

@@ -151,13 +151,13 @@ int run_scene_bench(const Args& a) {
         {
           geo::SceneProblem p(s);
           auto t0 = Clock::now();
-          row.heur = solve(p, heur, ro);
+          row.heur = solve(geo::ClusteredProblem(p), heur, ro);
           row.heur_wall = secs_since(t0);
         }
         {
           geo::SceneProblem p(s);
           auto t0 = Clock::now();
-          row.exact = solve(p, exact, ro);
+          row.exact = solve(geo::ClusteredProblem(p), exact, ro);
           row.exact_wall = secs_since(t0);
           row.exact_queries = p.stats().queries;
         }

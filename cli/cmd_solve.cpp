@@ -122,7 +122,7 @@ int run_solve(const SolveArgs& a, CLI::App* sub) {
   if (declared_format(a.file) == "crp-scene") {  // a geometric scene: same solvers, scene cost oracle
     geo::Scene scene = geo::read_scene(a.file);
     geo::SceneProblem problem(scene);
-    r = solve(problem, choice, opt);
+    r = solve(geo::ClusteredProblem(problem), choice, opt);  // astar clusters through it
     plan = geo::scene_plan_to_json(problem, choice, opt, r);
   } else {
     Instance inst = read_instance(a.file);

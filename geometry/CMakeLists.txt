@@ -3,16 +3,22 @@
 # oracle, generators, importer, Cairo rendering). CGAL is confined to
 # src/cgal_ops.cpp (one translation unit: each costs ~30 s and >1 GB to build).
 add_library(crp_geometry STATIC
+  src/bases.cpp
+  src/caches.cpp
   src/cgal_ops.cpp
   src/clusters.cpp
+  src/cspace.cpp
   src/generate.cpp
   src/grasp.cpp
   src/import.cpp
   src/oracle.cpp
+  src/pipeline.cpp
   src/plan.cpp
   src/plane.cpp
+  src/queries.cpp
   src/render.cpp
-  src/scene.cpp)
+  src/scene.cpp
+  src/visgraph.cpp)
 target_include_directories(crp_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(crp_geometry PUBLIC crp_sequencing

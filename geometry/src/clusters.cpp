@@ -361,3 +361,36 @@ IndependentGroups independent_groups(const SceneProblem& p, int max_group, std::
 }
 
 }  // namespace crp::geo
+
+namespace crp::geo {
+
+ClusteredProblem::ClusteredProblem(const SceneProblem& inner, int max_group, std::uint64_t max_states)
+    : inner_(inner), max_group_(max_group), max_states_(max_states) {}
+
+int ClusteredProblem::num_objects() const { return inner_.num_objects(); }
+int ClusteredProblem::num_exits() const { return inner_.num_exits(); }
+int ClusteredProblem::start() const { return inner_.start(); }
+double ClusteredProblem::travel(int from, int to) const { return inner_.travel(from, to); }
+void ClusteredProblem::available(const ObjectSet& removed, std::vector<Move>& out) const {
+  inner_.available(removed, out);
+}
+const std::vector<OptionBound>& ClusteredProblem::bounds(int object) const { return inner_.bounds(object); }
+std::string ClusteredProblem::object_name(int k) const { return inner_.object_name(k); }
+std::string ClusteredProblem::exit_name(int e) const { return inner_.exit_name(e); }
+
+const IndependentGroups& ClusteredProblem::groups() const {
+  std::call_once(once_, [this] { groups_ = independent_groups(inner_, max_group_, max_states_); });
+  return groups_;
+}
+
+std::vector<std::vector<int>> ClusteredProblem::interactions() const {
+  // Objects interact when they share an independent group (proved above).
+  std::vector<std::vector<int>> adj(inner_.num_objects());
+  for (const auto& g : groups().groups)
+    for (int k : g)
+      for (int j : g)
+        if (j != k) adj[k].push_back(j);
+  return adj;
+}
+
+}  // namespace crp::geo

@@ -1,7 +1,7 @@
-// Object clustering on scenes (paper Section 5.1; issue 5, "an independent-
-// clusters scene where the solvers' cluster decomposition must match a
-// whole-scene solve"): the exact, sound group check of geometry/src/clusters.cpp
-// behind SceneProblem::interactions(), and astar's decomposition against dp.
+// Object clustering on scenes (paper Section 5.1: an independent-clusters
+// scene where the solvers' cluster decomposition must match a whole-scene
+// solve): the exact, sound group check of geometry/src/clusters.cpp behind
+// ClusteredProblem::interactions(), and astar's decomposition against dp.
 #include "fixtures.hpp"
 
 #include <catch2/catch.hpp>
@@ -139,6 +139,7 @@ TEST_CASE("independent clusters: interactions() finds the rows and astar's decom
     f << doc.dump(1) << "\n";  // for `crp scene render` by hand
   }
   SceneProblem p(parse_scene(doc));
+  const ClusteredProblem cp(p);
   REQUIRE(p.num_objects() == 10);
   const crp::ObjectSet none(10);
   CHECK(offers(p, none, 0));
@@ -155,11 +156,18 @@ TEST_CASE("independent clusters: interactions() finds the rows and astar's decom
   CHECK(ig.merges == 0);
   CHECK(ig.states + ig.skipped == 15 + 7 + 7);  // every proper subset of every group, once
   CHECK(ig.queries <= 2 * ig.states);
-  CHECK(components_of(p) == expected);
+  CHECK(components_of(cp) == expected);
+  CHECK(cp.groups().groups == expected);
+  // The bare oracle does no interaction analysis: one component.
+  CHECK(components_of(p).size() == 1);
 
   const auto dp = run(p, "dp");
-  const auto as = run(p, "astar");
-  const auto flat = run(p, "astar:clustering=0");
+  const auto as = run(cp, "astar");
+  const auto flat = run(cp, "astar:clustering=0");
+  const auto bare = run(p, "astar");
+  REQUIRE(bare.status == crp::Status::optimal);
+  CHECK(bare.cost == Approx(dp.cost).epsilon(1e-9));
+  CHECK(bare.expanded > as.expanded);  // no groups: the probe, then the flat search
   REQUIRE(dp.status == crp::Status::optimal);
   REQUIRE(as.status == crp::Status::optimal);
   REQUIRE(flat.status == crp::Status::optimal);
@@ -209,10 +217,10 @@ TEST_CASE("a group that blocks the only way to another is merged with it", "[clu
   CHECK(ig.merges >= 1);
   CHECK_FALSE(ig.fallback);
   CHECK(ig.groups == std::vector<std::vector<int>>{{0, 1, 2, 3, 4}});
-  CHECK(components_of(p).size() == 1);
+  CHECK(components_of(ClusteredProblem(p)).size() == 1);
 
   const auto dp = run(p, "dp");
-  const auto as = run(p, "astar");
+  const auto as = run(ClusteredProblem(p), "astar");
   REQUIRE(dp.status == crp::Status::optimal);
   REQUIRE(as.status == crp::Status::optimal);
   CHECK(as.cost == Approx(dp.cost).epsilon(1e-9));
@@ -248,7 +256,7 @@ TEST_CASE("a far object that only lengthens the way to a group is merged with it
   CHECK_FALSE(ig.fallback);
   CHECK(ig.groups == std::vector<std::vector<int>>{{0, 1, 2, 3}});
   const auto dp = run(p, "dp");
-  const auto as = run(p, "astar");
+  const auto as = run(ClusteredProblem(p), "astar");
   REQUIRE(dp.status == crp::Status::optimal);
   REQUIRE(as.status == crp::Status::optimal);
   CHECK(as.cost == Approx(dp.cost).epsilon(1e-9));
@@ -256,11 +264,12 @@ TEST_CASE("a far object that only lengthens the way to a group is merged with it
 
 TEST_CASE("two exits with travel between them: clustering changes nothing", "[clusters]") {
   SceneProblem p(parse_scene(clusters_scene(true)));
+  const ClusteredProblem cp(p);
   REQUIRE(p.num_exits() == 2);
   REQUIRE(p.travel(0, 1) > 0);
   const auto dp = run(p, "dp");
-  const auto as = run(p, "astar");
-  const auto flat = run(p, "astar:clustering=0");
+  const auto as = run(cp, "astar");
+  const auto flat = run(cp, "astar:clustering=0");
   REQUIRE(dp.status == crp::Status::optimal);
   REQUIRE(as.status == crp::Status::optimal);
   CHECK(as.cost == Approx(dp.cost).epsilon(1e-9));
@@ -292,14 +301,15 @@ TEST_CASE("soundness sweep: astar with clustering equals dp on small generated s
     std::vector<int> every(p.num_objects());
     std::iota(every.begin(), every.end(), 0);
     REQUIRE(seen == every);
-    CHECK(components_of(p) == ig.groups);
+    const ClusteredProblem cp(p);
+    CHECK(components_of(cp) == ig.groups);
     if (ig.groups.size() > 1) {
       ++splits;
       require_moves_local(p, ig.groups);
     }
     ++scenes;
     const auto dp = run(p, "dp");
-    const auto as = run(p, "astar");
+    const auto as = run(cp, "astar");
     REQUIRE(as.status == dp.status);
     if (dp.status == crp::Status::optimal) {
       CHECK(as.cost == Approx(dp.cost).epsilon(1e-9));

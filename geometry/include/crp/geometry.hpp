@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -137,10 +138,19 @@ struct StepDetail {
 
 struct OracleStats {
   std::uint64_t queries = 0;      // available() calls
-  std::uint64_t cache_hits = 0;
+  std::uint64_t cache_hits = 0;   // ... answered whole by the state cache
+  std::uint64_t memo_hits = 0;    // object move lists answered by the projection memo
   std::uint64_t dijkstra_runs = 0;
   std::size_t nodes = 0;          // visibility-graph nodes
   std::size_t edges = 0;          // candidate edges (each with its blocker list)
+};
+
+struct OracleOptions {
+  // Memoise each object's moves on the removed set projected onto the objects
+  // they can depend on (docs/scene.md, "Projection memo"). Answers are
+  // bit-identical either way; only speed and the counters differ.
+  bool projection_memo = true;
+  std::size_t cache_bytes = std::size_t{256} << 20;  // both caches; cleared together past this
 };
 
 // The cost oracle of a scene (paper Section 3.2). Options of every object are
@@ -148,33 +158,49 @@ struct OracleStats {
 // an option, given the removed set R, is min over usable base poses p of
 // d_R(enter, p) + d_R(p, leave), with d_R the exact shortest path among the
 // grown obstacles still present (the object itself stays an obstacle).
+//
+// Built once in the constructor along the pipeline's stages (geometry/src:
+// cspace, visgraph, bases, pipeline), then immutable; queries (queries.cpp)
+// only read it. Thread safety: every member may be called from several
+// threads at once. distance() and detail() run fully in parallel (each
+// search has its own distance arrays, distance() its own query graph);
+// available() serialises on an internal mutex that guards its caches;
+// bounds() is computed once (std::call_once); stats() reads atomic counters
+// (a snapshot, possibly mid-update of a concurrent query).
 class SceneProblem final : public Problem {
  public:
-  explicit SceneProblem(const Scene& scene);
+  explicit SceneProblem(const Scene& scene, OracleOptions opt = {});
   ~SceneProblem() override;
   SceneProblem(const SceneProblem&) = delete;
   SceneProblem& operator=(const SceneProblem&) = delete;
 
-  int num_objects() const override;
-  int num_exits() const override;
-  int start() const override;
-  double travel(int from, int to) const override;
+  int num_objects() const override;                  // immutable data: thread-safe
+  int num_exits() const override;                    // immutable data: thread-safe
+  int start() const override;                        // immutable data: thread-safe
+  double travel(int from, int to) const override;    // immutable data: thread-safe
+  // Thread-safe (serialised on the cache mutex).
   void available(const ObjectSet& removed, std::vector<Move>& out) const override;
+  // Thread-safe (computed once, then immutable).
   const std::vector<OptionBound>& bounds(int object) const override;
+  // Every object with every other: the oracle does no interaction analysis
+  // itself. Wrap it in ClusteredProblem for proved independent groups.
+  // Thread-safe (a pure function of the object count).
   std::vector<std::vector<int>> interactions() const override;
-  std::string object_name(int k) const override;
-  std::string exit_name(int e) const override;
+  std::string object_name(int k) const override;     // immutable data: thread-safe
+  std::string exit_name(int e) const override;       // immutable data: thread-safe
 
-  const Scene& scene() const;
-  // Every grasp sampled for object k (before any clearance check).
+  const Scene& scene() const;                        // immutable data: thread-safe
+  // Every grasp sampled for object k (before any clearance check). Thread-safe.
   const std::vector<Grasp>& grasps(int k) const;
   // Grasp, base pose and paths realising option `option` of object k with
-  // `removed` gone; ok=false when that option is unavailable.
+  // `removed` gone; ok=false when that option is unavailable. Thread-safe,
+  // concurrent (no cache).
   StepDetail detail(const ObjectSet& removed, int k, int option) const;
   // Exact shortest path length between two points of the free space with
   // `removed` gone (kInf when disconnected or a point is in collision).
+  // Thread-safe, concurrent: it searches its own copy of the graph.
   double distance(const ObjectSet& removed, Point from, Point to, std::vector<Point>* path = nullptr) const;
-  OracleStats stats() const;
+  OracleStats stats() const;                         // thread-safe snapshot
 
  private:
   struct Impl;
@@ -204,6 +230,36 @@ struct IndependentGroups {
 // group of every object (sound, no clustering). Deterministic.
 IndependentGroups independent_groups(const SceneProblem& p, int max_group = 12,
                                      std::uint64_t max_states = 4096);
+
+// A scene oracle with object clustering (paper Section 5.1): forwards every
+// query to `inner` (which must outlive it) and answers interactions() from
+// independent_groups(inner, max_group, max_states), computed on the first
+// call (astar asks only after its flat probe) and then kept: objects interact
+// when they share a group. Thread safety: as the inner oracle's; the groups
+// are computed once (std::call_once).
+class ClusteredProblem final : public Problem {
+ public:
+  explicit ClusteredProblem(const SceneProblem& inner, int max_group = 12, std::uint64_t max_states = 4096);
+  int num_objects() const override;
+  int num_exits() const override;
+  int start() const override;
+  double travel(int from, int to) const override;
+  void available(const ObjectSet& removed, std::vector<Move>& out) const override;
+  const std::vector<OptionBound>& bounds(int object) const override;
+  std::vector<std::vector<int>> interactions() const override;
+  std::string object_name(int k) const override;
+  std::string exit_name(int e) const override;
+  const SceneProblem& inner() const { return inner_; }
+  // The groups behind interactions() (computed on first use).
+  const IndependentGroups& groups() const;
+
+ private:
+  const SceneProblem& inner_;
+  int max_group_;
+  std::uint64_t max_states_;
+  mutable std::once_flag once_;
+  mutable IndependentGroups groups_;
+};
 
 // ------------------------------------------------------ generators ---
 

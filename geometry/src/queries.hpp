@@ -1,0 +1,42 @@
+// Internal: the oracle's queries on a built Pipeline (paper Section 3.2; the
+// cost c_ij(k) of Eq. (2) for the scene setting): exit distances in a state,
+// the best base pose of an option, the moves of an object, a step's
+// realisation, point-to-point shortest paths, and the objects an object's
+// moves can depend on (the projection memo's relevant set, docs/scene.md).
+// Pure functions of the immutable Pipeline: safe from several threads at
+// once (the counters are atomic).
+#pragma once
+#include "pipeline.hpp"
+#include "stats.hpp"
+
+#include <crp/geometry.hpp>
+
+#include <vector>
+
+namespace crp::geo::detail {
+
+// Per exit e: the shortest distance from e's node to every graph node in R.
+using ExitDists = std::vector<std::vector<double>>;
+ExitDists exit_dists(const Pipeline& p, const ObjectSet& R, std::vector<std::vector<std::size_t>>* preds,
+                     Counters& c);
+
+// Best base candidate of object k for (enter a, leave b) in state R, or -1.
+int best_base(const Pipeline& p, const ObjectSet& R, const ExitDists& D, int k, int a, int b, double& cost);
+
+// Appends object k's available moves in state R (options in (a, b) order).
+void moves_for(const Pipeline& p, const ObjectSet& R, const ExitDists& D, int k, std::vector<Move>& out);
+
+// The grasp, base pose and two paths realising option `option` of k in R.
+StepDetail realise(const Pipeline& p, const ObjectSet& R, int k, int option, Counters& c);
+
+// Shortest path between two free points in R, on a query copy of the graph.
+double shortest_path(const Pipeline& p, const ObjectSet& R, Point from, Point to, std::vector<Point>* path,
+                     Counters& c);
+
+// Objects whose presence can change object k's moves (docs/scene.md,
+// "Projection memo"): moves_for(k) in R equals moves_for(k) in R intersected
+// with this set, for every R without k. Every object but k when some usable
+// leg has no finite upper bound.
+ObjectSet relevant_objects(const Pipeline& p, int k, Counters& c);
+
+}  // namespace crp::geo::detail

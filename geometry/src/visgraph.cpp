@@ -1,0 +1,149 @@
+// The visibility graph of the grown obstacles and its searches (paper
+// Section 3.2), with Boost.Graph's Dijkstra on the state-filtered graph.
+#include "visgraph.hpp"
+
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/graph/filtered_graph.hpp>
+
+#include <cmath>
+
+namespace crp::geo::detail {
+
+using namespace pl;
+
+namespace {
+
+bool all_removed(const std::vector<int>& b, const ObjectSet& R) {
+  for (int x : b)
+    if (!R.has(x)) return false;
+  return true;
+}
+
+// Can a shortest path pass vertex u towards q? Only if q lies outside the
+// obstacle's wedge at u (the path wraps around u, it does not cut into it).
+bool tangent_ok(const Node& u, Point q) {
+  if (u.kind != kVertex) return true;
+  Point d = q - u.p;
+  double c1 = cross(d, u.prev - u.p), c2 = cross(d, u.next - u.p);
+  double tol = 1e-12 * dot(d, d) * norm(u.prev - u.p) * norm(u.next - u.p);
+  return c1 * c2 >= -tol;
+}
+
+struct EdgeOk {
+  const Graph* g = nullptr;
+  const std::vector<int>* blk = nullptr;
+  const ObjectSet* R = nullptr;
+  bool operator()(const Graph::edge_descriptor& e) const {
+    const EdgeProp& p = (*g)[e];
+    for (std::uint32_t i = p.b0; i < p.b1; ++i)
+      if (!R->has((*blk)[i])) return false;
+    return true;
+  }
+};
+struct VertOk {
+  const std::vector<Node>* nodes = nullptr;
+  const ObjectSet* R = nullptr;
+  bool operator()(const Graph::vertex_descriptor& v) const {
+    return v >= nodes->size() || all_removed((*nodes)[v].blockers, *R);
+  }
+};
+
+}  // namespace
+
+int VisGraph::add_node(const CSpace& cs, Node nd) {
+  bool blocked = false;
+  nd.blockers = cs.point_blockers(nd.p, blocked);
+  if (blocked) return -1;
+  nodes.push_back(std::move(nd));
+  return static_cast<int>(nodes.size()) - 1;
+}
+
+void VisGraph::add_exits(const CSpace& cs, const std::vector<Exit>& exits) {
+  exit_node.assign(exits.size(), -1);
+  for (std::size_t e = 0; e < exits.size(); ++e) {
+    Node nd;
+    nd.p = exits[e].mid();
+    nd.kind = kExit;
+    exit_node[e] = add_node(cs, nd);
+  }
+}
+
+void VisGraph::add_obstacle_vertices(const CSpace& cs) {
+  for (const auto& c : cs.cobs) {
+    const std::size_t m = c.poly.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      Node nd;
+      nd.kind = kVertex;
+      nd.p = c.poly[i];
+      nd.prev = c.poly[(i + m - 1) % m];
+      nd.next = c.poly[(i + 1) % m];
+      if (cross(nd.p - nd.prev, nd.next - nd.p) <= 0) continue;  // reflex: never a bend point
+      add_node(cs, nd);
+    }
+  }
+}
+
+void VisGraph::connect(const CSpace& cs) {
+  const std::size_t V = nodes.size();
+  g = Graph(V);
+  for (std::size_t i = 0; i < V; ++i)
+    for (std::size_t j = i + 1; j < V; ++j) {
+      // Shortest paths bend only at obstacle vertices: exits and base poses
+      // are path ends, so edges between two of them are needed only for the
+      // direct exit-to-base segment.
+      if (nodes[i].kind != kVertex && nodes[j].kind != kVertex && nodes[i].kind == nodes[j].kind) continue;
+      if (!tangent_ok(nodes[i], nodes[j].p) || !tangent_ok(nodes[j], nodes[i].p)) continue;
+      bool blocked = false;
+      auto b = cs.segment_blockers(nodes[i].p, nodes[j].p, blocked);
+      if (blocked) continue;
+      EdgeProp ep;
+      ep.w = dist(nodes[i].p, nodes[j].p);
+      ep.b0 = static_cast<std::uint32_t>(blk.size());
+      blk.insert(blk.end(), b.begin(), b.end());
+      ep.b1 = static_cast<std::uint32_t>(blk.size());
+      boost::add_edge(i, j, ep, g);
+    }
+}
+
+bool VisGraph::node_free(std::size_t v, const ObjectSet& R) const {
+  return v >= nodes.size() || all_removed(nodes[v].blockers, R);
+}
+
+bool VisGraph::dijkstra(const Graph& graph, const ObjectSet& R, std::size_t src, std::vector<double>& d,
+                        std::vector<std::size_t>* pred) const {
+  const std::size_t V = boost::num_vertices(graph);
+  d.assign(V, kInf);
+  if (!node_free(src, R)) return false;
+  boost::filtered_graph<Graph, EdgeOk, VertOk> fg(graph, EdgeOk{&graph, &blk, &R}, VertOk{&nodes, &R});
+  std::vector<std::size_t> pr(V);
+  for (std::size_t i = 0; i < V; ++i) pr[i] = i;
+  auto idx = boost::get(boost::vertex_index, graph);
+  boost::dijkstra_shortest_paths(fg, src,
+                                 boost::distance_map(boost::make_iterator_property_map(d.begin(), idx))
+                                     .predecessor_map(boost::make_iterator_property_map(pr.begin(), idx))
+                                     .weight_map(boost::get(&EdgeProp::w, graph))
+                                     .distance_inf(kInf));
+  if (pred) *pred = std::move(pr);
+  return true;
+}
+
+void VisGraph::region_blockers(Point a, Point b, double bound, ObjectSet& out) const {
+  const std::size_t V = nodes.size();
+  std::vector<char> in(V, 0);
+  for (std::size_t v = 0; v < V; ++v) {
+    if (dist(a, nodes[v].p) + dist(nodes[v].p, b) > bound) continue;
+    in[v] = 1;
+    for (int x : nodes[v].blockers) out.add(x);
+  }
+  for (std::size_t v = 0; v < V; ++v) {
+    if (!in[v]) continue;
+    for (auto [e, end] = boost::out_edges(v, g); e != end; ++e) {
+      const std::size_t u = boost::target(*e, g);
+      if (u < v || !in[u]) continue;  // each edge once, both ends inside
+      const EdgeProp& p = g[*e];
+      for (std::uint32_t i = p.b0; i < p.b1; ++i) out.add(blk[i]);
+    }
+  }
+}
+
+}  // namespace crp::geo::detail

@@ -1,0 +1,195 @@
+// The oracle's stages as separate contracts (geometry/src: cspace, visgraph,
+// bases, queries, caches): distance() is safe from two threads at once, the
+// projection memo (docs/scene.md, "Projection memo") never changes an
+// answer, and ClusteredProblem computes its groups once, on demand.
+#include "fixtures.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <thread>
+
+using namespace crp::geo;
+
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool same_moves(const std::vector<crp::Move>& a, const std::vector<crp::Move>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].object != b[i].object || a[i].option != b[i].option || a[i].enter != b[i].enter ||
+        a[i].leave != b[i].leave || !same_bits(a[i].cost, b[i].cost))
+      return false;
+  return true;
+}
+
+crp::ObjectSet random_state(int n, std::mt19937_64& rng) {
+  crp::ObjectSet R(n);
+  for (int k = 0; k < n; ++k)
+    if (rng() % 3 == 0) R.add(k);
+  return R;
+}
+
+}  // namespace
+
+TEST_CASE("distance() from two threads gives the sequential answers", "[oracle][threads]") {
+  SceneGenSpec g;
+  g.setting = "SRO";
+  g.objects = 10;
+  g.exits = 2;
+  g.obstacles = 1;
+  g.seed = 4;
+  const Scene s = generate_scene(g);
+  const SceneProblem p(s);
+  const int n = p.num_objects();
+  struct Query {
+    crp::ObjectSet R;
+    Point from, to;
+  };
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> coord(0.0, 1.0);
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (auto q : s.workspace) {
+    x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+  }
+  std::vector<Query> qs;
+  for (int i = 0; i < 40; ++i) {
+    Point a = i % 2 ? s.exits[0].mid() : Point{x0 + coord(rng) * (x1 - x0), y0 + coord(rng) * (y1 - y0)};
+    Point b{x0 + coord(rng) * (x1 - x0), y0 + coord(rng) * (y1 - y0)};
+    qs.push_back({random_state(n, rng), a, b});
+  }
+  std::vector<double> seq;
+  std::vector<std::vector<Point>> seq_path;
+  for (const auto& q : qs) {
+    std::vector<Point> path;
+    seq.push_back(p.distance(q.R, q.from, q.to, &path));
+    seq_path.push_back(path);
+  }
+  int finite = 0;
+  for (double d : seq) finite += std::isfinite(d);
+  CHECK(finite >= 10);  // the queries do search (not only points in collision)
+  CHECK(finite < 40);
+
+  // Both threads run every query, in opposite orders, at the same time.
+  std::vector<double> ta(qs.size()), tb(qs.size());
+  std::vector<std::vector<Point>> pa(qs.size()), pb(qs.size());
+  std::thread A([&] {
+    for (std::size_t i = 0; i < qs.size(); ++i) ta[i] = p.distance(qs[i].R, qs[i].from, qs[i].to, &pa[i]);
+  });
+  std::thread B([&] {
+    for (std::size_t i = qs.size(); i-- > 0;) tb[i] = p.distance(qs[i].R, qs[i].from, qs[i].to, &pb[i]);
+  });
+  A.join();
+  B.join();
+  for (std::size_t i = 0; i < qs.size(); ++i) {
+    INFO("query " << i);
+    CHECK(same_bits(ta[i], seq[i]));
+    CHECK(same_bits(tb[i], seq[i]));
+    if (std::isfinite(seq[i])) {
+      CHECK(pa[i].size() == seq_path[i].size());
+      CHECK(pb[i].size() == seq_path[i].size());
+    }
+  }
+  // The shared graph is untouched: the same answers once more, and the stats still count its own nodes only.
+  CHECK(same_bits(p.distance(qs[1].R, qs[1].from, qs[1].to), seq[1]));
+  CHECK(p.stats().nodes > 0);
+}
+
+TEST_CASE("projection memo on and off give bit-identical available() on random states", "[oracle][memo]") {
+  const char* settings[] = {"SRN", "SRO", "SAN", "CRN", "SAO", "CAN"};
+  int scenes = 0, states = 0;
+  std::uint64_t memo_hits = 0;
+  for (int i = 0; i < 12; ++i) {
+    SceneGenSpec g;
+    g.setting = settings[i % 6];
+    g.objects = 8 + i % 5;
+    g.exits = 1 + i % 2;
+    g.obstacles = g.setting[0] == 'S' ? i % 2 : 0;  // cluttered scenes leave no room
+    g.seed = static_cast<std::uint64_t>(30 + i);
+    const Scene s = generate_scene(g);
+    const SceneProblem on(s), off(s, OracleOptions{.projection_memo = false});
+    const int n = on.num_objects();
+    std::mt19937_64 rng(1000 + i);
+    INFO("setting " << g.setting << " objects " << g.objects << " seed " << g.seed);
+    // Random states, and removal walks through the available moves (the
+    // states a search visits), each answered by both oracles.
+    for (int t = 0; t < 60; ++t) {
+      const crp::ObjectSet R = random_state(n, rng);
+      std::vector<crp::Move> a, b;
+      on.available(R, a);
+      off.available(R, b);
+      REQUIRE(same_moves(a, b));
+      ++states;
+    }
+    for (int walk = 0; walk < 4; ++walk) {
+      crp::ObjectSet R(n);
+      while (true) {
+        std::vector<crp::Move> a, b;
+        on.available(R, a);
+        off.available(R, b);
+        REQUIRE(same_moves(a, b));
+        ++states;
+        if (a.empty()) break;
+        R.add(a[rng() % a.size()].object);
+      }
+    }
+    CHECK(off.stats().memo_hits == 0);
+    memo_hits += on.stats().memo_hits;
+    ++scenes;
+  }
+  CHECK(scenes == 12);
+  CHECK(states >= 12 * 60);
+  CHECK(memo_hits > 0);  // the memo did answer (not only the state cache)
+}
+
+TEST_CASE("the memo answers far objects from states that differ elsewhere", "[oracle][memo]") {
+  // Two objects in opposite corners of a large room: neither's paths come
+  // near the other, so each object's moves are keyed on nothing of the other.
+  nlohmann::json j = test::room();
+  j["objects"].push_back(test::rect("west", 150, 800, 145, 30, 90));
+  j["objects"].push_back(test::rect("east", 850, 800, 145, 30, 90));
+  j["objects"].push_back(test::rect("mid", 500, 300, 145, 30, 0));
+  const SceneProblem p(parse_scene(j));
+  crp::ObjectSet none(3), mid_gone(3);
+  mid_gone.add(2);
+  std::vector<crp::Move> a, b;
+  p.available(none, a);
+  const auto before = p.stats();
+  crp::ObjectSet west_gone(3);
+  west_gone.add(0);
+  p.available(west_gone, b);  // east and mid: their keys ignore west
+  const auto after = p.stats();
+  CHECK(after.cache_hits == before.cache_hits);  // a new state...
+  CHECK(after.memo_hits == before.memo_hits + 2);  // ...answered from the memo
+  CHECK(after.dijkstra_runs == before.dijkstra_runs);  // without a search
+  const SceneProblem off(parse_scene(j), OracleOptions{.projection_memo = false});
+  std::vector<crp::Move> c;
+  off.available(west_gone, c);
+  CHECK(same_moves(b, c));
+}
+
+TEST_CASE("ClusteredProblem forwards the oracle and proves its groups once", "[clusters]") {
+  nlohmann::json j = test::room();
+  j["objects"].push_back(test::rect("west", 150, 800, 145, 30, 90));
+  j["objects"].push_back(test::rect("east", 850, 800, 145, 30, 90));
+  const SceneProblem p(parse_scene(j));
+  const ClusteredProblem cp(p);
+  CHECK(cp.num_objects() == 2);
+  CHECK(cp.object_name(1) == "east");
+  CHECK(&cp.inner() == &p);
+  const auto q0 = p.stats().queries;
+  const auto adj = cp.interactions();  // the check runs now, through p
+  const auto q1 = p.stats().queries;
+  CHECK(q1 > q0);
+  CHECK(cp.interactions() == adj);  // ...and not again
+  CHECK(p.stats().queries == q1);
+  REQUIRE(adj.size() == 2);
+  CHECK(adj[0].empty());  // two independent groups
+  CHECK(adj[1].empty());
+  CHECK(cp.groups().groups == std::vector<std::vector<int>>{{0}, {1}});
+  const auto bare = p.interactions();  // the oracle itself claims no independence
+  CHECK(bare == std::vector<std::vector<int>>{{1}, {0}});
+}
