@@ -2,6 +2,8 @@
 # robot shortest paths on a visibility graph, grasp sampling, the scene cost
 # oracle, generators, importer, Cairo rendering). CGAL is confined to
 # src/cgal_ops.cpp (one translation unit: each costs ~30 s and >1 GB to build).
+# Eigen: 2D rotations and frames inside geometry/src (docs/scene.md, "Eigen").
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(crp_geometry STATIC
   src/bases.cpp
   src/caches.cpp
@@ -22,4 +24,4 @@ add_library(crp_geometry STATIC
 target_include_directories(crp_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(crp_geometry PUBLIC crp_sequencing
-  PRIVATE CGAL::CGAL Boost::boost PkgConfig::CAIRO)
+  PRIVATE CGAL::CGAL Boost::boost PkgConfig::CAIRO Eigen3::Eigen)

@@ -21,6 +21,10 @@ std::vector<Grasp> sample_grasps(const Polygon& P, const Gripper& g, int positio
     Point a = P[i], b = P[(i + 1) % n];
     double len = dist(a, b);
     if (len <= eps) continue;
+    // The contact frame stays written out, not Eigen: normalized() divides
+    // by sqrt(x^2 + y^2) where this divides by hypot (other bits, and the
+    // shipped plans' grasps would move), and a quarter-turn Rotation2D is not
+    // exact (cos(pi/2) != 0) where the swap below is.
     Point t = (1.0 / len) * (b - a);
     Point nin{-t.y, t.x};  // inward normal of a CCW polygon
     for (int j = 1; j <= positions; ++j) {

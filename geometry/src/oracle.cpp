@@ -28,8 +28,11 @@ struct SceneProblem::Impl {
   mutable std::mutex cache_mutex;                        // guards the two caches
   mutable StateCache cache;
   mutable ProjectionMemo memo;
+  mutable RelevanceScratch scratch;    // guarded by cache_mutex; dropped once every object has its set
+  mutable std::uint64_t computed = 0;  // uncached available() answers so far
+  mutable int relevant_left = 0;       // objects whose relevant set is still unknown
 
-  Impl(const Scene& s, OracleOptions o) : p(build_pipeline(s)), opt(o), memo(p.n) {}
+  Impl(const Scene& s, OracleOptions o) : p(build_pipeline(s)), opt(o), memo(p.n), relevant_left(p.n) {}
 
   // Lower bounds: each object with every other object removed (monotonicity).
   void compute_bounds() const {
@@ -52,7 +55,10 @@ struct SceneProblem::Impl {
     std::optional<ExitDists> D;
     for (int k = 0; k < p.n; ++k) {
       if (R.has(k)) continue;
-      if (!memo.has_relevant(k)) memo.set_relevant(k, relevant_objects(p, k, counters));
+      if (!memo.has_relevant(k)) {
+        memo.set_relevant(k, relevant_objects(p, k, scratch, counters));
+        if (--relevant_left == 0) scratch = RelevanceScratch{};
+      }
       if (const auto* hit = memo.find(k, R)) {
         ++counters.memo_hits;
         per[k] = *hit;
@@ -116,7 +122,10 @@ void SceneProblem::available(const ObjectSet& removed, std::vector<Move>& out) c
     ++im.counters.cache_hits;
     return;
   }
-  std::vector<Move> mv = im.opt.projection_memo ? im.memo_moves(removed) : im.direct_moves(removed);
+  // The memo starts after a warm-up (OracleOptions::memo_warmup).
+  const int warmup = im.opt.memo_warmup < 0 ? im.p.n : im.opt.memo_warmup;
+  const bool memo = im.opt.projection_memo && im.computed++ >= static_cast<std::uint64_t>(warmup);
+  std::vector<Move> mv = memo ? im.memo_moves(removed) : im.direct_moves(removed);
   out.insert(out.end(), mv.begin(), mv.end());
   if (im.cache.bytes() + im.memo.bytes() > im.opt.cache_bytes) {
     im.cache.clear();

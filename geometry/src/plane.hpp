@@ -1,5 +1,6 @@
 // Internal: plain double-precision planar predicates used by the scene
-// validator, the visibility graph and the grasp planner (paper Section 3.2).
+// validator, the visibility graph and the grasp planner (paper Section 3.2),
+// and the bridge between the public Point and Eigen's 2D vectors.
 // Convention: "touching" is free, only proper interior overlap collides, with
 // an absolute tolerance eps (the grown obstacles are conservative, so a robot
 // touching one still clears the real object).
@@ -7,6 +8,8 @@
 #include "cgal_ops.hpp"
 
 #include <crp/geometry.hpp>
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 
@@ -19,10 +22,13 @@ inline double dot(Point a, Point b) { return a.x * b.x + a.y * b.y; }
 inline double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
 inline double norm(Point a) { return std::hypot(a.x, a.y); }
 inline double dist(Point a, Point b) { return norm(a - b); }
-inline Point rotate(Point a, double rad) {
-  double c = std::cos(rad), s = std::sin(rad);
-  return {c * a.x - s * a.y, s * a.x + c * a.y};
-}
+// Eigen at the boundary of the plain public Point: 2D linear algebra
+// (rotations, frames) goes through Eigen's fixed-size types.
+inline Eigen::Vector2d vec(Point a) { return {a.x, a.y}; }
+inline Point pt(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
+// Rotation by `rad` counter-clockwise. Eigen's product computes
+// c*x + (-s)*y, bit-identical to the written-out c*x - s*y.
+inline Point rotate(Point a, double rad) { return pt(Eigen::Rotation2Dd(rad) * vec(a)); }
 
 struct Box {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;

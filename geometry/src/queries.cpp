@@ -131,31 +131,39 @@ double shortest_path(const Pipeline& p, const ObjectSet& R, Point from, Point to
   return out;
 }
 
-ObjectSet relevant_objects(const Pipeline& p, int k, Counters& c) {
-  ObjectSet rel(p.n);
-  auto everything = [&] {
+const ExitDists& RelevanceScratch::at(const Pipeline& p, const std::vector<int>& removed, Counters& c) {
+  auto it = by_set_.find(removed);
+  if (it == by_set_.end()) {
+    ObjectSet B(p.n);
+    for (int x : removed) B.add(x);
+    it = by_set_.emplace(removed, exit_dists(p, B, nullptr, c)).first;
+  }
+  return it->second;
+}
+
+const ExitDists& RelevanceScratch::all_removed(const Pipeline& p, Counters& c) {
+  if (!all_) {
     ObjectSet all(p.n);
-    for (int j = 0; j < p.n; ++j)
-      if (j != k) all.add(j);
-    return all;
-  };
-  // Legs that are unreachable with every other object gone are unreachable
-  // in every state (monotonicity): they never matter.
-  const ObjectSet most = everything();
-  const ExitDists lowest = exit_dists(p, most, nullptr, c);
-  std::map<std::vector<int>, ExitDists> at_blockers;  // exit distances with exactly B_c removed
+    for (int j = 0; j < p.n; ++j) all.add(j);
+    all_ = exit_dists(p, all, nullptr, c);
+  }
+  return *all_;
+}
+
+ObjectSet relevant_objects(const Pipeline& p, int k, RelevanceScratch& scratch, Counters& c) {
+  ObjectSet rel(p.n), everything(p.n);
+  for (int j = 0; j < p.n; ++j)
+    if (j != k) everything.add(j);
+  // A leg unreachable with every object gone is unreachable in every state
+  // (monotonicity): it never matters.
+  const ExitDists& lowest = scratch.all_removed(p, c);
   for (const BaseCand& bc : p.reach.bases[k]) {
     for (int x : bc.blockers) rel.add(x);
-    auto it = at_blockers.find(bc.blockers);
-    if (it == at_blockers.end()) {
-      ObjectSet B(p.n);
-      for (int x : bc.blockers) B.add(x);
-      it = at_blockers.emplace(bc.blockers, exit_dists(p, B, nullptr, c)).first;
-    }
+    const ExitDists& at_b = scratch.at(p, bc.blockers, c);  // exactly B_c removed: the least usable state
     for (int e = 0; e < p.E; ++e) {
       if (p.vg.exit_node[e] < 0 || !std::isfinite(lowest[e][bc.node])) continue;
-      const double u = it->second[e][bc.node];  // an upper bound on the leg in every usable state
-      if (!std::isfinite(u)) return most;
+      const double u = at_b[e][bc.node];  // an upper bound on the leg in every state where bc is usable
+      if (!std::isfinite(u)) return everything;
       // Padded far beyond floating-point rounding of path sums (docs/scene.md).
       const double bound = u * (1 + 1e-9) + p.cs.eps;
       p.vg.region_blockers(p.vg.nodes[p.vg.exit_node[e]].p, p.vg.nodes[bc.node].p, bound, rel);

@@ -11,6 +11,8 @@
 
 #include <crp/geometry.hpp>
 
+#include <map>
+#include <optional>
 #include <vector>
 
 namespace crp::geo::detail {
@@ -33,10 +35,22 @@ StepDetail realise(const Pipeline& p, const ObjectSet& R, int k, int option, Cou
 double shortest_path(const Pipeline& p, const ObjectSet& R, Point from, Point to, std::vector<Point>* path,
                      Counters& c);
 
+// Exit distances in the states the relevance analysis needs (every object
+// removed, and each base pose's blocker set), shared between objects.
+class RelevanceScratch {
+ public:
+  const ExitDists& at(const Pipeline& p, const std::vector<int>& removed, Counters& c);
+  const ExitDists& all_removed(const Pipeline& p, Counters& c);
+
+ private:
+  std::map<std::vector<int>, ExitDists> by_set_;
+  std::optional<ExitDists> all_;
+};
+
 // Objects whose presence can change object k's moves (docs/scene.md,
 // "Projection memo"): moves_for(k) in R equals moves_for(k) in R intersected
 // with this set, for every R without k. Every object but k when some usable
 // leg has no finite upper bound.
-ObjectSet relevant_objects(const Pipeline& p, int k, Counters& c);
+ObjectSet relevant_objects(const Pipeline& p, int k, RelevanceScratch& scratch, Counters& c);
 
 }  // namespace crp::geo::detail

@@ -31,10 +31,14 @@ double polygon_area(const Polygon& p) {
 }
 
 Polygon rectangle(Point c, double length, double width, double angle_deg) {
-  double t = angle_deg * std::numbers::pi / 180.0;
-  Point u{std::cos(t), std::sin(t)}, v{-std::sin(t), std::cos(t)};
-  double hl = length / 2, hw = width / 2;
-  return {c + (-hl) * u + (-hw) * v, c + hl * u + (-hw) * v, c + hl * u + hw * v, c + (-hl) * u + hw * v};
+  // The rectangle's frame: the columns of the rotation by its angle (along,
+  // across). Corners are summed left to right, centre first, as Eigen
+  // evaluates c + a + b coefficient-wise (the shipped scenes' bits depend on it).
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(angle_deg * std::numbers::pi / 180.0).toRotationMatrix();
+  const Eigen::Vector2d u = R.col(0), v = R.col(1), o = vec(c);
+  const double hl = length / 2, hw = width / 2;
+  return {pt(o + (-hl) * u + (-hw) * v), pt(o + hl * u + (-hw) * v), pt(o + hl * u + hw * v),
+          pt(o + (-hl) * u + hw * v)};
 }
 
 Polygon tetris_piece(std::string_view kind, Point c, double cell, double angle_deg) {
@@ -52,9 +56,9 @@ Polygon tetris_piece(std::string_view kind, Point c, double cell, double angle_d
     pl::Box b;
     for (auto p : pts) b.add(p);
     Point mid{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2};
-    double t = angle_deg * std::numbers::pi / 180.0;
+    const Eigen::Rotation2Dd rot(angle_deg * std::numbers::pi / 180.0);
     Polygon out;
-    for (auto p : pts) out.push_back(c + pl::rotate(cell * (p - mid), t));
+    for (auto p : pts) out.push_back(c + pl::pt(rot * pl::vec(cell * (p - mid))));
     return out;
   }
   throw InputError("unknown piece kind '" + std::string(kind) + "' (known: I, O, T, S, Z, L, J)");
@@ -171,8 +175,12 @@ json polygon_json(const Polygon& poly) {
 
 }  // namespace
 
-Scene parse_scene(const json& doc, std::string_view source) {
-  Reader rd(source);
+namespace {
+
+// Stages of parse_scene, in the order the document is checked (the first
+// violation found is the one reported).
+
+void read_header(const Reader& rd, const json& doc, Scene& s) {
   rd.object(doc, "");
   rd.only(doc, "", {"format", "version", "name", "workspace", "obstacles", "exits", "exit_travel", "start",
                     "robot", "gripper", "objects", "planner", "timing", "meta"});
@@ -181,8 +189,6 @@ Scene parse_scene(const json& doc, std::string_view source) {
   const json& ver = rd.field(doc, "", "version");
   if (!ver.is_number_integer() || ver.get<long long>() != 1)
     rd.fail("version", "unsupported version " + ver.dump() + " (this reader knows version 1)");
-
-  Scene s;
   if (auto it = doc.find("name"); it != doc.end()) {
     if (!it->is_string()) rd.fail("name", std::string("must be a string, got ") + it->type_name());
     s.name = it->get<std::string>();
@@ -191,8 +197,10 @@ Scene parse_scene(const json& doc, std::string_view source) {
     rd.object(*it, "meta");
     s.meta = *it;
   }
+}
 
-  // robot and gripper first: exits are checked against the robot's size.
+// Robot and gripper come first: exits are checked against the robot's size.
+void read_robot_and_gripper(const Reader& rd, const json& doc, Scene& s) {
   const json& robot = rd.field(doc, "", "robot");
   rd.object(robot, "robot");
   rd.only(robot, "robot", {"radius", "footprint"});
@@ -213,131 +221,178 @@ Scene parse_scene(const json& doc, std::string_view source) {
   rd.only(finger, "gripper.finger", {"width", "depth"});
   s.gripper.finger_width = rd.positive(rd.field(finger, "gripper.finger", "width"), "gripper.finger.width");
   s.gripper.finger_depth = rd.positive(rd.field(finger, "gripper.finger", "depth"), "gripper.finger.depth");
+}
 
-  if (auto it = doc.find("planner"); it != doc.end()) {
-    rd.object(*it, "planner");
-    rd.only(*it, "planner", {"disc_sides", "grasp_positions", "base_angles", "antipodal_tolerance"});
-    if (auto f = it->find("disc_sides"); f != it->end()) s.planner.disc_sides = rd.integer(*f, "planner.disc_sides", 4, 256);
-    if (auto f = it->find("grasp_positions"); f != it->end())
-      s.planner.grasp_positions = rd.integer(*f, "planner.grasp_positions", 1, 50);
-    if (auto f = it->find("base_angles"); f != it->end()) {
-      if (!f->is_array() || f->empty()) rd.fail("planner.base_angles", "must be a non-empty array of angles in degrees");
-      s.planner.base_angles.clear();
-      for (std::size_t i = 0; i < f->size(); ++i) {
-        double a = rd.number((*f)[i], at("planner.base_angles", i));
-        if (a < -180 || a > 180) rd.fail(at("planner.base_angles", i), "must be in [-180, 180] degrees");
-        s.planner.base_angles.push_back(a);
-      }
-    }
-    if (auto f = it->find("antipodal_tolerance"); f != it->end()) {
-      double a = rd.number(*f, "planner.antipodal_tolerance");
-      if (a < 0 || a > 45) rd.fail("planner.antipodal_tolerance", "must be in [0, 45] degrees");
-      s.planner.antipodal_tolerance = a;
+void read_planner(const Reader& rd, const json& doc, Scene& s) {
+  auto it = doc.find("planner");
+  if (it == doc.end()) return;
+  rd.object(*it, "planner");
+  rd.only(*it, "planner", {"disc_sides", "grasp_positions", "base_angles", "antipodal_tolerance"});
+  if (auto f = it->find("disc_sides"); f != it->end()) s.planner.disc_sides = rd.integer(*f, "planner.disc_sides", 4, 256);
+  if (auto f = it->find("grasp_positions"); f != it->end())
+    s.planner.grasp_positions = rd.integer(*f, "planner.grasp_positions", 1, 50);
+  if (auto f = it->find("base_angles"); f != it->end()) {
+    if (!f->is_array() || f->empty()) rd.fail("planner.base_angles", "must be a non-empty array of angles in degrees");
+    s.planner.base_angles.clear();
+    for (std::size_t i = 0; i < f->size(); ++i) {
+      double a = rd.number((*f)[i], at("planner.base_angles", i));
+      if (a < -180 || a > 180) rd.fail(at("planner.base_angles", i), "must be in [-180, 180] degrees");
+      s.planner.base_angles.push_back(a);
     }
   }
-
-  if (auto it = doc.find("timing"); it != doc.end()) {
-    rd.object(*it, "timing");
-    rd.only(*it, "timing", {"speed", "grasp_s", "release_s"});
-    s.timing.given = true;
-    s.timing.speed = rd.positive(rd.field(*it, "timing", "speed"), "timing.speed");
-    s.timing.grasp_s = rd.number(rd.field(*it, "timing", "grasp_s"), "timing.grasp_s");
-    s.timing.release_s = rd.number(rd.field(*it, "timing", "release_s"), "timing.release_s");
-    if (s.timing.grasp_s < 0) rd.fail("timing.grasp_s", "must be >= 0");
-    if (s.timing.release_s < 0) rd.fail("timing.release_s", "must be >= 0");
+  if (auto f = it->find("antipodal_tolerance"); f != it->end()) {
+    double a = rd.number(*f, "planner.antipodal_tolerance");
+    if (a < 0 || a > 45) rd.fail("planner.antipodal_tolerance", "must be in [0, 45] degrees");
+    s.planner.antipodal_tolerance = a;
   }
+}
 
-  s.workspace = rd.polygon(rd.field(doc, "", "workspace"), "workspace");
-  const pl::Box wb = pl::box_of(s.workspace);
-  const double scale = std::hypot(wb.x1 - wb.x0, wb.y1 - wb.y0);
-  const double eps = 1e-9 * scale;
-  const double on_tol = 1e-6 * scale;
+void read_timing(const Reader& rd, const json& doc, Scene& s) {
+  auto it = doc.find("timing");
+  if (it == doc.end()) return;
+  rd.object(*it, "timing");
+  rd.only(*it, "timing", {"speed", "grasp_s", "release_s"});
+  s.timing.given = true;
+  s.timing.speed = rd.positive(rd.field(*it, "timing", "speed"), "timing.speed");
+  s.timing.grasp_s = rd.number(rd.field(*it, "timing", "grasp_s"), "timing.grasp_s");
+  s.timing.release_s = rd.number(rd.field(*it, "timing", "release_s"), "timing.release_s");
+  if (s.timing.grasp_s < 0) rd.fail("timing.grasp_s", "must be >= 0");
+  if (s.timing.release_s < 0) rd.fail("timing.release_s", "must be >= 0");
+}
 
-  if (auto it = doc.find("obstacles"); it != doc.end()) {
-    if (!it->is_array()) rd.fail("obstacles", "must be an array");
-    for (std::size_t i = 0; i < it->size(); ++i) {
-      const std::string path = at("obstacles", i);
-      const json& o = (*it)[i];
-      rd.object(o, path);
-      rd.only(o, path, {"name", "polygon"});
-      std::string nm = "obstacle" + std::to_string(i);
-      if (auto n = o.find("name"); n != o.end()) nm = rd.name(*n, dot(path, "name"));
-      Polygon p = rd.polygon(rd.field(o, path, "polygon"), dot(path, "polygon"));
-      if (!pl::polygon_inside(p, s.workspace, eps)) rd.fail(path, "obstacle is not inside the workspace");
-      s.obstacles.push_back(std::move(p));
-      s.obstacle_names.push_back(nm);
-    }
+void read_obstacles(const Reader& rd, const json& doc, Scene& s, double eps) {
+  auto it = doc.find("obstacles");
+  if (it == doc.end()) return;
+  if (!it->is_array()) rd.fail("obstacles", "must be an array");
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const std::string path = at("obstacles", i);
+    const json& o = (*it)[i];
+    rd.object(o, path);
+    rd.only(o, path, {"name", "polygon"});
+    std::string nm = "obstacle" + std::to_string(i);
+    if (auto n = o.find("name"); n != o.end()) nm = rd.name(*n, dot(path, "name"));
+    Polygon p = rd.polygon(rd.field(o, path, "polygon"), dot(path, "polygon"));
+    if (!pl::polygon_inside(p, s.workspace, eps)) rd.fail(path, "obstacle is not inside the workspace");
+    s.obstacles.push_back(std::move(p));
+    s.obstacle_names.push_back(nm);
   }
+}
 
-  // exits
+// One exit: a segment on one workspace edge, wide enough, not overlapping
+// the exits before it.
+Exit read_exit(const Reader& rd, const json& e, const std::string& path, const Scene& s, double on_tol,
+               std::set<std::string>& names) {
+  const std::size_t nw = s.workspace.size();
+  rd.object(e, path);
+  rd.only(e, path, {"name", "from", "to"});
+  Exit x;
+  x.name = rd.name(rd.field(e, path, "name"), dot(path, "name"));
+  if (!names.insert(x.name).second) rd.fail(dot(path, "name"), "duplicate exit name '" + x.name + "'");
+  x.a = rd.point(rd.field(e, path, "from"), dot(path, "from"));
+  x.b = rd.point(rd.field(e, path, "to"), dot(path, "to"));
+  x.edge = -1;
+  for (std::size_t k = 0; k < nw && x.edge < 0; ++k) {
+    Point u = s.workspace[k], v = s.workspace[(k + 1) % nw];
+    if (pl::dist_point_segment(x.a, u, v) <= on_tol && pl::dist_point_segment(x.b, u, v) <= on_tol)
+      x.edge = static_cast<int>(k);
+  }
+  if (x.edge < 0) rd.fail(path, "exit is not a segment on one edge of the workspace boundary");
+  // Orient along the edge direction.
+  Point u = s.workspace[x.edge], v = s.workspace[(x.edge + 1) % nw];
+  if (pl::dot(x.b - x.a, v - u) < 0) std::swap(x.a, x.b);
+  // The planner grows walls by the polygon circumscribing the disc, so the
+  // opening must exceed that polygon's width for the robot to pass.
+  double width = pl::dist(x.a, x.b);
+  double need = 2 * s.robot.planning_radius() / std::cos(std::numbers::pi / s.planner.disc_sides) * (1 + 1e-6);
+  if (width < need)
+    rd.fail(path, "exit width " + std::to_string(width) + " is too narrow for the robot (needs " +
+                      std::to_string(need) + ": diameter 2 x " + std::to_string(s.robot.planning_radius()) +
+                      " on a " + std::to_string(s.planner.disc_sides) + "-gon)");
+  for (std::size_t j = 0; j < s.exits.size(); ++j) {
+    const Exit& y = s.exits[j];
+    if (y.edge != x.edge) continue;
+    double a0 = pl::dot(x.a - u, v - u), a1 = pl::dot(x.b - u, v - u);
+    double b0 = pl::dot(y.a - u, v - u), b1 = pl::dot(y.b - u, v - u);
+    if (a0 < b1 && b0 < a1) rd.fail(path, "exit overlaps " + at("exits", j));
+  }
+  return x;
+}
+
+void read_exits_and_start(const Reader& rd, const json& doc, Scene& s, double on_tol) {
   const json& exits = rd.field(doc, "", "exits");
   if (!exits.is_array() || exits.empty()) rd.fail("exits", "must be a non-empty array");
   std::set<std::string> exit_names;
-  const std::size_t nw = s.workspace.size();
   for (std::size_t i = 0; i < exits.size(); ++i) {
     const std::string path = at("exits", i);
-    const json& e = exits[i];
-    rd.object(e, path);
-    rd.only(e, path, {"name", "from", "to"});
-    Exit x;
-    x.name = rd.name(rd.field(e, path, "name"), dot(path, "name"));
-    if (!exit_names.insert(x.name).second) rd.fail(dot(path, "name"), "duplicate exit name '" + x.name + "'");
-    x.a = rd.point(rd.field(e, path, "from"), dot(path, "from"));
-    x.b = rd.point(rd.field(e, path, "to"), dot(path, "to"));
-    x.edge = -1;
-    for (std::size_t k = 0; k < nw && x.edge < 0; ++k) {
-      Point u = s.workspace[k], v = s.workspace[(k + 1) % nw];
-      if (pl::dist_point_segment(x.a, u, v) <= on_tol && pl::dist_point_segment(x.b, u, v) <= on_tol)
-        x.edge = static_cast<int>(k);
-    }
-    if (x.edge < 0) rd.fail(path, "exit is not a segment on one edge of the workspace boundary");
-    // Orient along the edge direction.
-    Point u = s.workspace[x.edge], v = s.workspace[(x.edge + 1) % nw];
-    if (pl::dot(x.b - x.a, v - u) < 0) std::swap(x.a, x.b);
-    // The planner grows walls by the polygon circumscribing the disc, so the
-    // opening must exceed that polygon's width for the robot to pass.
-    double width = pl::dist(x.a, x.b);
-    double need = 2 * s.robot.planning_radius() / std::cos(std::numbers::pi / s.planner.disc_sides) * (1 + 1e-6);
-    if (width < need)
-      rd.fail(path, "exit width " + std::to_string(width) + " is too narrow for the robot (needs " +
-                        std::to_string(need) + ": diameter 2 x " + std::to_string(s.robot.planning_radius()) +
-                        " on a " + std::to_string(s.planner.disc_sides) + "-gon)");
-    for (std::size_t j = 0; j < s.exits.size(); ++j) {
-      const Exit& y = s.exits[j];
-      if (y.edge != x.edge) continue;
-      double a0 = pl::dot(x.a - u, v - u), a1 = pl::dot(x.b - u, v - u);
-      double b0 = pl::dot(y.a - u, v - u), b1 = pl::dot(y.b - u, v - u);
-      if (a0 < b1 && b0 < a1) rd.fail(path, "exit overlaps " + at("exits", j));
-    }
-    s.exits.push_back(x);
+    s.exits.push_back(read_exit(rd, exits[i], path, s, on_tol, exit_names));
   }
   const std::string start = rd.name(rd.field(doc, "", "start"), "start");
   s.start = -1;
   for (std::size_t i = 0; i < s.exits.size(); ++i)
     if (s.exits[i].name == start) s.start = static_cast<int>(i);
   if (s.start < 0) rd.fail("start", "unknown exit '" + start + "'");
+}
 
+void read_exit_travel(const Reader& rd, const json& doc, Scene& s) {
   const std::size_t ne = s.exits.size();
-  if (auto it = doc.find("exit_travel"); it != doc.end()) {
-    if (!it->is_array() || it->size() != ne) rd.fail("exit_travel", "must be a " + std::to_string(ne) + " x " + std::to_string(ne) + " matrix");
-    s.exit_travel.assign(ne, std::vector<double>(ne, 0.0));
-    for (std::size_t i = 0; i < ne; ++i) {
-      const json& row = (*it)[i];
-      if (!row.is_array() || row.size() != ne) rd.fail(at("exit_travel", i), "row must have " + std::to_string(ne) + " entries");
-      for (std::size_t j = 0; j < ne; ++j) {
-        double x = rd.number(row[j], at(at("exit_travel", i), j));
-        if (x < 0) rd.fail(at(at("exit_travel", i), j), "must be >= 0");
-        if (i == j && x != 0) rd.fail(at(at("exit_travel", i), j), "diagonal must be 0");
-        s.exit_travel[i][j] = x;
-      }
-    }
-    s.travel_derived = false;
-  } else {
+  auto it = doc.find("exit_travel");
+  if (it == doc.end()) {
     s.exit_travel = boundary_travel(s.workspace, s.exits);
     s.travel_derived = true;
+    return;
   }
+  if (!it->is_array() || it->size() != ne) rd.fail("exit_travel", "must be a " + std::to_string(ne) + " x " + std::to_string(ne) + " matrix");
+  s.exit_travel.assign(ne, std::vector<double>(ne, 0.0));
+  for (std::size_t i = 0; i < ne; ++i) {
+    const json& row = (*it)[i];
+    if (!row.is_array() || row.size() != ne) rd.fail(at("exit_travel", i), "row must have " + std::to_string(ne) + " entries");
+    for (std::size_t j = 0; j < ne; ++j) {
+      double x = rd.number(row[j], at(at("exit_travel", i), j));
+      if (x < 0) rd.fail(at(at("exit_travel", i), j), "must be >= 0");
+      if (i == j && x != 0) rd.fail(at(at("exit_travel", i), j), "diagonal must be 0");
+      s.exit_travel[i][j] = x;
+    }
+  }
+  s.travel_derived = false;
+}
 
-  // objects
+// The object's footprint from exactly one of polygon / rectangle / piece.
+void read_shape(const Reader& rd, const json& o, const std::string& path, SceneObject& so) {
+  if (auto it = o.find("polygon"); it != o.end()) {
+    so.shape = rd.polygon(*it, dot(path, "polygon"));
+    so.source = json{{"polygon", *it}};
+  } else if (auto it = o.find("rectangle"); it != o.end()) {
+    const std::string rp = dot(path, "rectangle");
+    rd.object(*it, rp);
+    rd.only(*it, rp, {"center", "size", "angle"});
+    Point c = rd.point(rd.field(*it, rp, "center"), dot(rp, "center"));
+    const json& size = rd.field(*it, rp, "size");
+    if (!size.is_array() || size.size() != 2) rd.fail(dot(rp, "size"), "must be [length, width]");
+    double l = rd.positive(size[0], at(dot(rp, "size"), 0)), w = rd.positive(size[1], at(dot(rp, "size"), 1));
+    double ang = 0;
+    if (auto a = it->find("angle"); a != it->end()) ang = rd.number(*a, dot(rp, "angle"));
+    so.shape = rd.finish(rectangle(c, l, w, ang), rp);
+    so.source = json{{"rectangle", *it}};
+  } else {
+    const json& pc = o["piece"];
+    const std::string pp = dot(path, "piece");
+    rd.object(pc, pp);
+    rd.only(pc, pp, {"kind", "cell", "center", "angle"});
+    std::string kind = rd.name(rd.field(pc, pp, "kind"), dot(pp, "kind"));
+    double cell = rd.positive(rd.field(pc, pp, "cell"), dot(pp, "cell"));
+    Point c = rd.point(rd.field(pc, pp, "center"), dot(pp, "center"));
+    double ang = 0;
+    if (auto a = pc.find("angle"); a != pc.end()) ang = rd.number(*a, dot(pp, "angle"));
+    try {
+      so.shape = rd.finish(tetris_piece(kind, c, cell, ang), pp);
+    } catch (const InputError& e) {
+      rd.fail(dot(pp, "kind"), e.what());
+    }
+    so.source = json{{"piece", pc}};
+  }
+}
+
+void read_objects(const Reader& rd, const json& doc, Scene& s, double eps) {
   const json& objs = rd.field(doc, "", "objects");
   if (!objs.is_array()) rd.fail("objects", "must be an array");
   std::set<std::string> names;
@@ -352,38 +407,7 @@ Scene parse_scene(const json& doc, std::string_view source) {
     int shapes = int(o.contains("polygon")) + int(o.contains("rectangle")) + int(o.contains("piece"));
     if (shapes != 1) rd.fail(path, "needs exactly one of 'polygon', 'rectangle', 'piece'");
     if (auto it = o.find("level"); it != o.end()) so.level = rd.integer(*it, dot(path, "level"), 0, 1000);
-    if (auto it = o.find("polygon"); it != o.end()) {
-      so.shape = rd.polygon(*it, dot(path, "polygon"));
-      so.source = json{{"polygon", *it}};
-    } else if (auto it = o.find("rectangle"); it != o.end()) {
-      const std::string rp = dot(path, "rectangle");
-      rd.object(*it, rp);
-      rd.only(*it, rp, {"center", "size", "angle"});
-      Point c = rd.point(rd.field(*it, rp, "center"), dot(rp, "center"));
-      const json& size = rd.field(*it, rp, "size");
-      if (!size.is_array() || size.size() != 2) rd.fail(dot(rp, "size"), "must be [length, width]");
-      double l = rd.positive(size[0], at(dot(rp, "size"), 0)), w = rd.positive(size[1], at(dot(rp, "size"), 1));
-      double ang = 0;
-      if (auto a = it->find("angle"); a != it->end()) ang = rd.number(*a, dot(rp, "angle"));
-      so.shape = rd.finish(rectangle(c, l, w, ang), rp);
-      so.source = json{{"rectangle", *it}};
-    } else {
-      const json& pc = o["piece"];
-      const std::string pp = dot(path, "piece");
-      rd.object(pc, pp);
-      rd.only(pc, pp, {"kind", "cell", "center", "angle"});
-      std::string kind = rd.name(rd.field(pc, pp, "kind"), dot(pp, "kind"));
-      double cell = rd.positive(rd.field(pc, pp, "cell"), dot(pp, "cell"));
-      Point c = rd.point(rd.field(pc, pp, "center"), dot(pp, "center"));
-      double ang = 0;
-      if (auto a = pc.find("angle"); a != pc.end()) ang = rd.number(*a, dot(pp, "angle"));
-      try {
-        so.shape = rd.finish(tetris_piece(kind, c, cell, ang), pp);
-      } catch (const InputError& e) {
-        rd.fail(dot(pp, "kind"), e.what());
-      }
-      so.source = json{{"piece", pc}};
-    }
+    read_shape(rd, o, path, so);
     if (!pl::polygon_inside(so.shape, s.workspace, eps)) rd.fail(path, "object '" + so.name + "' is not inside the workspace");
     for (std::size_t j = 0; j < s.obstacles.size(); ++j)
       if (pl::interiors_overlap(so.shape, s.obstacles[j], eps))
@@ -394,6 +418,26 @@ Scene parse_scene(const json& doc, std::string_view source) {
                           "') on the same level " + std::to_string(so.level) + " (stacked objects need distinct levels)");
     s.objects.push_back(std::move(so));
   }
+}
+
+}  // namespace
+
+Scene parse_scene(const json& doc, std::string_view source) {
+  Reader rd(source);
+  Scene s;
+  read_header(rd, doc, s);
+  read_robot_and_gripper(rd, doc, s);
+  read_planner(rd, doc, s);
+  read_timing(rd, doc, s);
+  s.workspace = rd.polygon(rd.field(doc, "", "workspace"), "workspace");
+  const pl::Box wb = pl::box_of(s.workspace);
+  const double scale = std::hypot(wb.x1 - wb.x0, wb.y1 - wb.y0);
+  const double eps = 1e-9 * scale;      // overlap tolerance
+  const double on_tol = 1e-6 * scale;   // "exit lies on the boundary" tolerance
+  read_obstacles(rd, doc, s, eps);
+  read_exits_and_start(rd, doc, s, on_tol);
+  read_exit_travel(rd, doc, s);
+  read_objects(rd, doc, s, eps);
   return s;
 }
 

@@ -110,7 +110,7 @@ TEST_CASE("projection memo on and off give bit-identical available() on random s
     g.obstacles = g.setting[0] == 'S' ? i % 2 : 0;  // cluttered scenes leave no room
     g.seed = static_cast<std::uint64_t>(30 + i);
     const Scene s = generate_scene(g);
-    const SceneProblem on(s), off(s, OracleOptions{.projection_memo = false});
+    const SceneProblem on(s, OracleOptions{.memo_warmup = 0}), off(s, OracleOptions{.projection_memo = false});
     const int n = on.num_objects();
     std::mt19937_64 rng(1000 + i);
     INFO("setting " << g.setting << " objects " << g.objects << " seed " << g.seed);
@@ -152,9 +152,8 @@ TEST_CASE("the memo answers far objects from states that differ elsewhere", "[or
   j["objects"].push_back(test::rect("west", 150, 800, 145, 30, 90));
   j["objects"].push_back(test::rect("east", 850, 800, 145, 30, 90));
   j["objects"].push_back(test::rect("mid", 500, 300, 145, 30, 0));
-  const SceneProblem p(parse_scene(j));
-  crp::ObjectSet none(3), mid_gone(3);
-  mid_gone.add(2);
+  const SceneProblem p(parse_scene(j), OracleOptions{.memo_warmup = 0});
+  crp::ObjectSet none(3);
   std::vector<crp::Move> a, b;
   p.available(none, a);
   const auto before = p.stats();

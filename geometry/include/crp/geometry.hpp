@@ -150,6 +150,10 @@ struct OracleOptions {
   // they can depend on (docs/scene.md, "Projection memo"). Answers are
   // bit-identical either way; only speed and the counters differ.
   bool projection_memo = true;
+  // Computed (uncached) states answered before the memo starts, -1 = the
+  // object count: its relevance analysis costs a few searches per object,
+  // which only searches longer than a greedy pass repay.
+  int memo_warmup = -1;
   std::size_t cache_bytes = std::size_t{256} << 20;  // both caches; cleared together past this
 };
 
