@@ -157,6 +157,7 @@ ObjectSet relevant_objects(const Pipeline& p, int k, RelevanceScratch& scratch, 
   // A leg unreachable with every object gone is unreachable in every state
   // (monotonicity): it never matters.
   const ExitDists& lowest = scratch.all_removed(p, c);
+  std::vector<VisGraph::Ellipse> region;
   for (const BaseCand& bc : p.reach.bases[k]) {
     for (int x : bc.blockers) rel.add(x);
     const ExitDists& at_b = scratch.at(p, bc.blockers, c);  // exactly B_c removed: the least usable state
@@ -166,9 +167,11 @@ ObjectSet relevant_objects(const Pipeline& p, int k, RelevanceScratch& scratch, 
       if (!std::isfinite(u)) return everything;
       // Padded far beyond floating-point rounding of path sums (docs/scene.md).
       const double bound = u * (1 + 1e-9) + p.cs.eps;
-      p.vg.region_blockers(p.vg.nodes[p.vg.exit_node[e]].p, p.vg.nodes[bc.node].p, bound, rel);
+      region.push_back({p.vg.nodes[p.vg.exit_node[e]].p, p.vg.nodes[bc.node].p, bound});
     }
   }
+  // The union of the legs' ellipses: a superset of each, so still sound.
+  p.vg.region_blockers(region, rel);
   rel.remove(k);
   return rel;
 }

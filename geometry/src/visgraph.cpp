@@ -127,13 +127,22 @@ bool VisGraph::dijkstra(const Graph& graph, const ObjectSet& R, std::size_t src,
   return true;
 }
 
-void VisGraph::region_blockers(Point a, Point b, double bound, ObjectSet& out) const {
+void VisGraph::region_blockers(const std::vector<Ellipse>& region, ObjectSet& out) const {
   const std::size_t V = nodes.size();
   std::vector<char> in(V, 0);
   for (std::size_t v = 0; v < V; ++v) {
-    if (dist(a, nodes[v].p) + dist(nodes[v].p, b) > bound) continue;
-    in[v] = 1;
-    for (int x : nodes[v].blockers) out.add(x);
+    const Point q = nodes[v].p;
+    for (const Ellipse& el : region) {
+      // Cheap rejection first: the ellipse lies in the disc of radius
+      // bound / 2 around the midpoint of its foci.
+      const Point m = 0.5 * (el.a + el.b), d = q - m;
+      if (dot(d, d) > 0.25 * el.bound * el.bound) continue;
+      if (dist(el.a, q) + dist(q, el.b) > el.bound) continue;
+      in[v] = 1;
+      break;
+    }
+    if (in[v])
+      for (int x : nodes[v].blockers) out.add(x);
   }
   for (std::size_t v = 0; v < V; ++v) {
     if (!in[v]) continue;

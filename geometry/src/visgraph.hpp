@@ -55,9 +55,14 @@ struct VisGraph {
   // where unreachable; false (and all kInf) when src itself is blocked in R.
   bool dijkstra(const Graph& graph, const ObjectSet& R, std::size_t src, std::vector<double>& d,
                 std::vector<std::size_t>* pred) const;
-  // Adds to `out` the blockers of every node inside the region
-  // {v : |a - v| + |v - b| <= bound} and of every edge with both ends there.
-  void region_blockers(Point a, Point b, double bound, ObjectSet& out) const;
+  // One ellipse {v : |a - v| + |v - b| <= bound}.
+  struct Ellipse {
+    Point a, b;
+    double bound = 0.0;
+  };
+  // Adds to `out` the blockers of every node inside the union of the
+  // ellipses and of every edge with both ends in that union.
+  void region_blockers(const std::vector<Ellipse>& region, ObjectSet& out) const;
 };
 
 }  // namespace crp::geo::detail

@@ -6,8 +6,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <random>
 #include <thread>
 
@@ -191,4 +193,35 @@ TEST_CASE("ClusteredProblem forwards the oracle and proves its groups once", "[c
   CHECK(cp.groups().groups == std::vector<std::vector<int>>{{0}, {1}});
   const auto bare = p.interactions();  // the oracle itself claims no independence
   CHECK(bare == std::vector<std::vector<int>>{{1}, {0}});
+}
+
+// What the memo saves on a whole search (hidden: run
+// `test_geometry "[memo-bench]"`; one line per scene): the same astar run on
+// memo on and off, counted in Dijkstra searches, timed for information.
+TEST_CASE("projection memo: Dijkstra searches of astar runs, memo on vs off", "[.][memo-bench]") {
+  for (const char* setting : {"SRN", "SAN", "SRO", "CRN"})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      SceneGenSpec g;
+      g.setting = setting;
+      g.objects = 30;
+      g.exits = 2;
+      g.seed = seed;
+      const Scene s = generate_scene(g);
+      crp::Result r[2];
+      std::uint64_t runs[2];
+      double secs[2];
+      for (int memo = 0; memo < 2; ++memo) {
+        const SceneProblem p(s, OracleOptions{.projection_memo = memo == 1});
+        crp::RunOptions opt;
+        opt.limits.max_expansions = 3000;
+        const auto t0 = std::chrono::steady_clock::now();
+        r[memo] = crp::solve(ClusteredProblem(p), crp::parse_solver_spec("astar"), opt);
+        secs[memo] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        runs[memo] = p.stats().dijkstra_runs;
+      }
+      std::cout << setting << " n=30 k=2 seed=" << seed << ": expanded " << r[0].expanded << ", dijkstra off "
+                << runs[0] << " on " << runs[1] << ", s off " << secs[0] << " on " << secs[1] << "\n";
+      CHECK(r[0].expanded == r[1].expanded);
+      CHECK(same_bits(r[0].cost, r[1].cost));
+    }
 }
