@@ -137,6 +137,32 @@ class Checker {
   // interactions); otherwise every other proper subset (after a screen passed).
   Verdict check(const std::vector<int>& P, bool screen, ObjectSet& fail_state, Move& fail_move);
   std::vector<int> culprits(const std::vector<int>& P, const ObjectSet& state, const Move& m) const;
+  // Group bookkeeping: gid_[k] is the label (smallest object) of k's group.
+  void relabel(int from, int to) {
+    for (int& g : gid_)
+      if (g == from) g = to;
+  }
+  std::vector<int> members(int g) const {
+    std::vector<int> v;
+    for (int k = 0; k < n_; ++k)
+      if (gid_[k] == g) v.push_back(k);
+    return v;
+  }
+  std::vector<int> labels() const {
+    std::vector<int> v(gid_);
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    return v;
+  }
+  void candidate_groups();
+  int next_group(const std::vector<int>& level, bool& screen) const;
+  // Returns the merged group's label.
+  int merge_failed(int next, const std::vector<int>& P, const ObjectSet& fail_state, const Move& fail_move);
+  void all_in_one() {
+    out_.fallback = true;
+    out_.groups.assign(1, {});
+    for (int k = 0; k < n_; ++k) out_.groups[0].push_back(k);
+  }
 
   const SceneProblem& p_;
   const Scene& s_;
@@ -148,6 +174,7 @@ class Checker {
   std::vector<Box> boxes_;
   std::vector<Move> buf_;
   std::vector<std::vector<ObjectSet>> settled_at_;  // per object: removed sets where it is at its bound
+  std::vector<int> gid_;
   IndependentGroups out_;
 };
 
@@ -249,60 +276,73 @@ std::vector<int> Checker::culprits(const std::vector<int>& P, const ObjectSet& s
   return out;
 }
 
+// Candidate groups: components of "grown footprints overlap" (shapes closer
+// than 2 r': the robot cannot pass between them; stacked objects overlap).
+void Checker::candidate_groups() {
+  const double D = 2.0 * rgrown_;
+  gid_.resize(n_);
+  std::iota(gid_.begin(), gid_.end(), 0);
+  for (int k = 0; k < n_; ++k)
+    for (int j = k + 1; j < n_; ++j)
+      if (d(k, j) < D && gid_[k] != gid_[j]) relabel(std::max(gid_[k], gid_[j]), std::min(gid_[k], gid_[j]));
+}
+
+// Screen every unscreened group first; then fully check the smallest
+// screened one. Cheap failures (and merges) come before costly passes.
+// level per label: 0 unchecked, 1 screened, 2 verified; -1 when all verified.
+int Checker::next_group(const std::vector<int>& level, bool& screen) const {
+  screen = false;
+  for (int g : labels())
+    if (level[g] == 0) {
+      screen = true;
+      return g;
+    }
+  int next = -1;
+  std::size_t best = 0;
+  for (int g : labels())
+    if (level[g] == 1 && (next < 0 || members(g).size() < best)) {
+      next = g;
+      best = members(g).size();
+    }
+  return next;
+}
+
+// Group `next` (members P) failed: merge it with the groups of the culprits
+// of the failing move, or with the nearest group if none is found.
+int Checker::merge_failed(int next, const std::vector<int>& P, const ObjectSet& fail_state, const Move& fail_move) {
+  std::vector<int> merge_with;
+  for (int j : culprits(P, fail_state, fail_move)) merge_with.push_back(gid_[j]);
+  if (merge_with.empty()) {
+    int best = -1;
+    double best_d = 1e300;
+    for (int j = 0; j < n_; ++j) {
+      if (gid_[j] == next) continue;
+      double dj = 1e300;
+      for (int k : P) dj = std::min(dj, d(k, j));
+      if (dj < best_d) {
+        best_d = dj;
+        best = j;
+      }
+    }
+    merge_with.push_back(gid_[best]);
+  }
+  int target = next;
+  for (int g : merge_with) target = std::min(target, g);
+  relabel(next, target);
+  for (int g : merge_with) relabel(g, target);
+  ++out_.merges;
+  return target;
+}
+
 IndependentGroups Checker::run() {
   out_ = IndependentGroups{};
   if (n_ == 0) return out_;
-  // Candidate groups: components of "grown footprints overlap" (shapes closer
-  // than 2 r': the robot cannot pass between them; stacked objects overlap).
-  const double D = 2.0 * rgrown_;
-  std::vector<int> gid(n_);
-  std::iota(gid.begin(), gid.end(), 0);
-  auto relabel = [&](int from, int to) {
-    for (int& g : gid)
-      if (g == from) g = to;
-  };
-  for (int k = 0; k < n_; ++k)
-    for (int j = k + 1; j < n_; ++j)
-      if (d(k, j) < D && gid[k] != gid[j]) relabel(std::max(gid[k], gid[j]), std::min(gid[k], gid[j]));
-  auto members = [&](int g) {
-    std::vector<int> v;
-    for (int k = 0; k < n_; ++k)
-      if (gid[k] == g) v.push_back(k);
-    return v;
-  };
-  auto labels = [&] {
-    std::vector<int> v(gid);
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    return v;
-  };
+  candidate_groups();
   out_.candidates = static_cast<int>(labels().size());
-  // Per label (a group's smallest object): 0 unchecked, 1 screened, 2 verified.
   std::vector<int> level(n_, 0);
-  auto all_in_one = [&] {
-    out_.fallback = true;
-    out_.groups.assign(1, {});
-    for (int k = 0; k < n_; ++k) out_.groups[0].push_back(k);
-  };
   while (true) {
-    // Screen every unscreened group first; then fully check the smallest
-    // screened one. Cheap failures (and merges) come before costly passes.
-    int next = -1;
     bool screen = false;
-    for (int g : labels())
-      if (level[g] == 0) {
-        next = g;
-        screen = true;
-        break;
-      }
-    if (next < 0) {
-      std::size_t best = 0;
-      for (int g : labels())
-        if (level[g] == 1 && (next < 0 || members(g).size() < best)) {
-          next = g;
-          best = members(g).size();
-        }
-    }
+    const int next = next_group(level, screen);
     if (next < 0) break;
     const std::vector<int> P = members(next);
     if (static_cast<int>(P.size()) == n_) {  // no complement: trivially independent
@@ -324,28 +364,7 @@ IndependentGroups Checker::run() {
       level[next] = screen ? 1 : 2;
       continue;
     }
-    std::vector<int> merge_with;
-    for (int j : culprits(P, fail_state, fail_move)) merge_with.push_back(gid[j]);
-    if (merge_with.empty()) {  // no geometric culprit found: the nearest group
-      int best = -1;
-      double best_d = 1e300;
-      for (int j = 0; j < n_; ++j) {
-        if (gid[j] == next) continue;
-        double dj = 1e300;
-        for (int k : P) dj = std::min(dj, d(k, j));
-        if (dj < best_d) {
-          best_d = dj;
-          best = j;
-        }
-      }
-      merge_with.push_back(gid[best]);
-    }
-    int target = next;
-    for (int g : merge_with) target = std::min(target, g);
-    relabel(next, target);
-    for (int g : merge_with) relabel(g, target);
-    level[target] = 0;
-    ++out_.merges;
+    level[merge_failed(next, P, fail_state, fail_move)] = 0;  // the merged group is checked afresh
   }
   for (int g : labels()) out_.groups.push_back(members(g));
   return out_;

@@ -56,6 +56,57 @@ struct Tokens {
   }
 };
 
+// The exits named by the --exit specs, on the workspace's bounding box.
+json import_exits(const json& ws, const ImportOptions& opt, double radius) {
+  Box b;
+  for (const auto& p : ws) b.add({p[0].get<double>(), p[1].get<double>()});
+  const double width = opt.exit_width > 0 ? opt.exit_width : 4 * radius;
+  json exits = json::array();
+  std::vector<std::string> specs = opt.exits.empty() ? std::vector<std::string>{"top"} : opt.exits;
+  for (std::size_t e = 0; e < specs.size(); ++e) {
+    const std::string& s = specs[e];
+    Point a, c;
+    const double mx = (b.x0 + b.x1) / 2, my = (b.y0 + b.y1) / 2, h = width / 2;
+    std::string name = s;
+    if (s == "top") a = {mx - h, b.y1}, c = {mx + h, b.y1};
+    else if (s == "bottom") a = {mx - h, b.y0}, c = {mx + h, b.y0};
+    else if (s == "left") a = {b.x0, my - h}, c = {b.x0, my + h};
+    else if (s == "right") a = {b.x1, my - h}, c = {b.x1, my + h};
+    else {
+      double v[4];
+      std::istringstream in(s);
+      char comma;
+      if (!(in >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3]) || !in.eof())
+        throw UsageError("--exit '" + s + "' must be top, bottom, left, right or x1,y1,x2,y2");
+      a = {v[0], v[1]}, c = {v[2], v[3]};
+      name = "exit" + std::to_string(e + 1);
+    }
+    exits.push_back({{"name", name}, {"from", {a.x, a.y}}, {"to", {c.x, c.y}}});
+  }
+  return exits;
+}
+
+// Overlapping footprints are taken as stacked in file order (later on top).
+json import_objects(const std::vector<json>& polys) {
+  json objs = json::array();
+  std::vector<Polygon> shapes;
+  std::vector<int> levels;
+  for (std::size_t k = 0; k < polys.size(); ++k) {
+    Polygon p;
+    for (const auto& q : polys[k]) p.push_back({q[0].get<double>(), q[1].get<double>()});
+    if (polygon_area(p) < 0) std::reverse(p.begin(), p.end());
+    int level = 0;
+    for (std::size_t q = 0; q < shapes.size(); ++q)
+      if (interiors_overlap(shapes[q], p, 1e-9)) level = std::max(level, levels[q] + 1);
+    shapes.push_back(p);
+    levels.push_back(level);
+    json o = {{"name", "o" + std::to_string(k + 1)}, {"polygon", polys[k]}};
+    if (level) o["level"] = level;
+    objs.push_back(o);
+  }
+  return objs;
+}
+
 }  // namespace
 
 Scene import_authors(const std::string& text, const ImportOptions& opt, std::string_view source) {
@@ -86,49 +137,7 @@ Scene import_authors(const std::string& text, const ImportOptions& opt, std::str
   }
   if (!tk.done()) tk.fail("unexpected trailing data '" + tk.t[tk.i].first + "'");
 
-  Box b;
-  for (const auto& p : ws) b.add({p[0].get<double>(), p[1].get<double>()});
-  const double width = opt.exit_width > 0 ? opt.exit_width : 4 * radius;
-  json exits = json::array();
-  std::vector<std::string> specs = opt.exits.empty() ? std::vector<std::string>{"top"} : opt.exits;
-  for (std::size_t e = 0; e < specs.size(); ++e) {
-    const std::string& s = specs[e];
-    Point a, c;
-    const double mx = (b.x0 + b.x1) / 2, my = (b.y0 + b.y1) / 2, h = width / 2;
-    std::string name = s;
-    if (s == "top") a = {mx - h, b.y1}, c = {mx + h, b.y1};
-    else if (s == "bottom") a = {mx - h, b.y0}, c = {mx + h, b.y0};
-    else if (s == "left") a = {b.x0, my - h}, c = {b.x0, my + h};
-    else if (s == "right") a = {b.x1, my - h}, c = {b.x1, my + h};
-    else {
-      double v[4];
-      std::istringstream in(s);
-      char comma;
-      if (!(in >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3]) || !in.eof())
-        throw UsageError("--exit '" + s + "' must be top, bottom, left, right or x1,y1,x2,y2");
-      a = {v[0], v[1]}, c = {v[2], v[3]};
-      name = "exit" + std::to_string(e + 1);
-    }
-    exits.push_back({{"name", name}, {"from", {a.x, a.y}}, {"to", {c.x, c.y}}});
-  }
-
-  // Overlapping footprints are taken as stacked in file order (later on top).
-  json objs = json::array();
-  std::vector<Polygon> shapes;
-  std::vector<int> levels;
-  for (int k = 0; k < K; ++k) {
-    Polygon p;
-    for (const auto& q : polys[k]) p.push_back({q[0].get<double>(), q[1].get<double>()});
-    if (polygon_area(p) < 0) std::reverse(p.begin(), p.end());
-    int level = 0;
-    for (std::size_t q = 0; q < shapes.size(); ++q)
-      if (interiors_overlap(shapes[q], p, 1e-9)) level = std::max(level, levels[q] + 1);
-    shapes.push_back(p);
-    levels.push_back(level);
-    json o = {{"name", "o" + std::to_string(k + 1)}, {"polygon", polys[k]}};
-    if (level) o["level"] = level;
-    objs.push_back(o);
-  }
+  const json exits = import_exits(ws, opt, radius);
   json j = {{"format", "crp-scene"},
             {"version", 1},
             {"name", std::string(source)},
@@ -140,7 +149,7 @@ Scene import_authors(const std::string& text, const ImportOptions& opt, std::str
              {{"max_opening", opt.gripper.max_opening},
               {"finger", {{"width", opt.gripper.finger_width}, {"depth", opt.gripper.finger_depth}}},
               {"reach", opt.gripper.reach}}},
-            {"objects", objs},
+            {"objects", import_objects(polys)},
             {"meta", {{"imported_from", std::string(source)}, {"importer", "authors-testcase v1"}}}};
   if (!obstacles.empty()) j["obstacles"] = obstacles;
   return parse_scene(j, tk.src + " (imported)");

@@ -62,8 +62,7 @@ void label(cairo_t* cr, Point at, const std::string& text, double size) {
   cairo_show_text(cr, text.c_str());
 }
 
-void draw(cairo_t* cr, const View& v, const Scene& s, const json* plan, int upto) {
-  const double px = std::max(1.0, v.s * 2);
+void draw_room(cairo_t* cr, const View& v, const Scene& s) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
@@ -78,17 +77,12 @@ void draw(cairo_t* cr, const View& v, const Scene& s, const json* plan, int upto
     cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
     cairo_fill(cr);
   }
-  // Removal order from the plan.
-  std::map<std::string, int> order;
-  const json* steps = nullptr;
-  if (plan && plan->contains("steps") && (*plan)["steps"].is_array()) {
-    steps = &(*plan)["steps"];
-    for (std::size_t i = 0; i < steps->size(); ++i)
-      if ((*steps)[i].contains("object") && (*steps)[i]["object"].is_string())
-        order[(*steps)[i]["object"].get<std::string>()] = static_cast<int>(i);
-  }
-  const int nsteps = steps ? static_cast<int>(steps->size()) : 0;
-  const int last = upto < 0 ? nsteps : std::min(upto, nsteps);
+}
+
+// Objects, lowest level first; those removed before step `last` (when
+// drawing a state) greyed out, the others labelled with their plan step.
+void draw_objects(cairo_t* cr, const View& v, const Scene& s, const std::map<std::string, int>& order, int upto,
+                  int last) {
   std::vector<int> idx(s.objects.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
   std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return s.objects[a].level < s.objects[b].level; });
@@ -119,6 +113,9 @@ void draw(cairo_t* cr, const View& v, const Scene& s, const json* plan, int upto
       label(cr, v.map(centroid(o.shape)), std::to_string(it->second + 1), std::clamp(16 * v.s, 8.0, 16.0));
     }
   }
+}
+
+void draw_exits(cairo_t* cr, const View& v, const Scene& s) {
   for (const auto& e : s.exits) {
     Point a = v.map(e.a), b = v.map(e.b);
     cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
@@ -133,45 +130,65 @@ void draw(cairo_t* cr, const View& v, const Scene& s, const json* plan, int upto
     cairo_set_source_rgb(cr, 0.7, 0, 0);
     label(cr, m + (14.0 / l) * d, e.name, 13);
   }
+}
+
+// One plan step: its fingers, both paths, and the base disc.
+void draw_step(cairo_t* cr, const View& v, const Scene& s, const json& st) {
+  const double px = std::max(1.0, v.s * 2);
+  if (st.contains("grasp") && st["grasp"].contains("fingers"))
+    for (const auto& f : st["grasp"]["fingers"]) {
+      path_of(cr, v, points(f), true);
+      cairo_set_source_rgba(cr, 0.2, 0.2, 0.6, 0.8);
+      cairo_fill(cr);
+    }
+  if (st.contains("path_in")) {
+    path_of(cr, v, points(st["path_in"]), false);
+    cairo_set_source_rgba(cr, 0.1, 0.3, 0.9, 0.75);
+    cairo_set_line_width(cr, std::max(1.5, px));
+    cairo_stroke(cr);
+  }
+  if (st.contains("path_out")) {
+    path_of(cr, v, points(st["path_out"]), false);
+    cairo_set_source_rgba(cr, 0.95, 0.5, 0.0, 0.75);
+    double dash[] = {6.0, 3.0};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_line_width(cr, std::max(1.5, px));
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
+  if (st.contains("base")) {
+    auto b = points(json::array({st["base"]}));
+    if (!b.empty()) {
+      Point c = v.map(b[0]);
+      cairo_arc(cr, c.x, c.y, s.robot.radius * v.s, 0, 2 * std::acos(-1.0));
+      cairo_set_source_rgba(cr, 0.1, 0.3, 0.9, 0.25);
+      cairo_fill_preserve(cr);
+      cairo_set_source_rgb(cr, 0.1, 0.2, 0.6);
+      cairo_set_line_width(cr, 1);
+      cairo_stroke(cr);
+    }
+  }
+}
+
+void draw(cairo_t* cr, const View& v, const Scene& s, const json* plan, int upto) {
+  draw_room(cr, v, s);
+  // Removal order from the plan.
+  std::map<std::string, int> order;
+  const json* steps = nullptr;
+  if (plan && plan->contains("steps") && (*plan)["steps"].is_array()) {
+    steps = &(*plan)["steps"];
+    for (std::size_t i = 0; i < steps->size(); ++i)
+      if ((*steps)[i].contains("object") && (*steps)[i]["object"].is_string())
+        order[(*steps)[i]["object"].get<std::string>()] = static_cast<int>(i);
+  }
+  const int nsteps = steps ? static_cast<int>(steps->size()) : 0;
+  const int last = upto < 0 ? nsteps : std::min(upto, nsteps);
+  draw_objects(cr, v, s, order, upto, last);
+  draw_exits(cr, v, s);
   if (!steps) return;
   const int from = upto < 0 ? 0 : std::min(upto, nsteps - 1);
   const int to = upto < 0 ? nsteps : std::min(upto + 1, nsteps);
-  for (int i = from; i < to && i >= 0; ++i) {
-    const json& st = (*steps)[i];
-    if (st.contains("grasp") && st["grasp"].contains("fingers"))
-      for (const auto& f : st["grasp"]["fingers"]) {
-        path_of(cr, v, points(f), true);
-        cairo_set_source_rgba(cr, 0.2, 0.2, 0.6, 0.8);
-        cairo_fill(cr);
-      }
-    if (st.contains("path_in")) {
-      path_of(cr, v, points(st["path_in"]), false);
-      cairo_set_source_rgba(cr, 0.1, 0.3, 0.9, 0.75);
-      cairo_set_line_width(cr, std::max(1.5, px));
-      cairo_stroke(cr);
-    }
-    if (st.contains("path_out")) {
-      path_of(cr, v, points(st["path_out"]), false);
-      cairo_set_source_rgba(cr, 0.95, 0.5, 0.0, 0.75);
-      double dash[] = {6.0, 3.0};
-      cairo_set_dash(cr, dash, 2, 0);
-      cairo_set_line_width(cr, std::max(1.5, px));
-      cairo_stroke(cr);
-      cairo_set_dash(cr, nullptr, 0, 0);
-    }
-    if (st.contains("base")) {
-      auto b = points(json::array({st["base"]}));
-      if (!b.empty()) {
-        Point c = v.map(b[0]);
-        cairo_arc(cr, c.x, c.y, s.robot.radius * v.s, 0, 2 * std::acos(-1.0));
-        cairo_set_source_rgba(cr, 0.1, 0.3, 0.9, 0.25);
-        cairo_fill_preserve(cr);
-        cairo_set_source_rgb(cr, 0.1, 0.2, 0.6);
-        cairo_set_line_width(cr, 1);
-        cairo_stroke(cr);
-      }
-    }
-  }
+  for (int i = from; i < to && i >= 0; ++i) draw_step(cr, v, s, (*steps)[i]);
 }
 
 }  // namespace
