@@ -11,6 +11,7 @@
 #include <cstring>
 #include <iostream>
 #include <random>
+#include <functional>
 #include <thread>
 
 using namespace crp::geo;
@@ -98,6 +99,49 @@ TEST_CASE("distance() from two threads gives the sequential answers", "[oracle][
   // The shared graph is untouched: the same answers once more, and the stats still count its own nodes only.
   CHECK(same_bits(p.distance(qs[1].R, qs[1].from, qs[1].to), seq[1]));
   CHECK(p.stats().nodes > 0);
+}
+
+TEST_CASE("available() and detail() from two threads give the sequential answers", "[oracle][threads]") {
+  SceneGenSpec g;
+  g.setting = "SRN";
+  g.objects = 12;
+  g.exits = 2;
+  g.seed = 8;
+  const Scene s = generate_scene(g);
+  const SceneProblem seq_p(s), par_p(s, OracleOptions{.memo_warmup = 0});
+  const int n = seq_p.num_objects();
+  std::mt19937_64 rng(5);
+  std::vector<crp::ObjectSet> states;
+  for (int i = 0; i < 60; ++i) states.push_back(random_state(n, rng));
+  std::vector<std::vector<crp::Move>> seq(states.size());
+  std::vector<double> seq_detail(states.size(), -1);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    seq_p.available(states[i], seq[i]);
+    if (!seq[i].empty()) seq_detail[i] = seq_p.detail(states[i], seq[i][0].object, seq[i][0].option).cost;
+  }
+  std::vector<std::vector<crp::Move>> ta(states.size()), tb(states.size());
+  std::vector<double> da(states.size(), -1), db(states.size(), -1);
+  auto work = [&](std::vector<std::vector<crp::Move>>& out, std::vector<double>& det, bool reverse) {
+    for (std::size_t j = 0; j < states.size(); ++j) {
+      const std::size_t i = reverse ? states.size() - 1 - j : j;
+      par_p.available(states[i], out[i]);
+      if (!out[i].empty()) det[i] = par_p.detail(states[i], out[i][0].object, out[i][0].option).cost;
+    }
+  };
+  std::thread A(work, std::ref(ta), std::ref(da), false), B(work, std::ref(tb), std::ref(db), true);
+  A.join();
+  B.join();
+  int moves = 0;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    INFO("state " << i);
+    CHECK(same_moves(ta[i], seq[i]));
+    CHECK(same_moves(tb[i], seq[i]));
+    CHECK(same_bits(da[i], seq_detail[i]));
+    CHECK(same_bits(db[i], seq_detail[i]));
+    moves += static_cast<int>(seq[i].size());
+  }
+  CHECK(moves > 0);
+  CHECK(par_p.stats().queries == 2 * states.size());
 }
 
 TEST_CASE("projection memo on and off give bit-identical available() on random states", "[oracle][memo]") {
