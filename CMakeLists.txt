@@ -40,6 +40,7 @@ add_subdirectory(sequencing)  # the Problem oracle and the solvers
 add_subdirectory(geometry)    # scenes and their oracle (CGAL, Boost.Graph, Cairo)
 add_subdirectory(reduction)   # MPSAT -> gadget instances (data only)
 add_subdirectory(verify)      # the checkers and the reduction verifier
+add_subdirectory(bench)       # the benchmark harnesses (crp_bench)
 add_subdirectory(cli)         # the thin `crp` binary
 
 if(CRP_BUILD_TESTS)

@@ -2,6 +2,7 @@
 # the ordered command table; one cmd_*.cpp per command family.
 add_executable(crp
   main.cpp
+  output.cpp
   cmd_bench.cpp
   cmd_mpsat.cpp
   cmd_reduce.cpp
@@ -12,4 +13,4 @@ add_executable(crp
 target_compile_definitions(crp PRIVATE CRP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(crp PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json
   crp_model crp_mpsat crp_sequencing crp_geometry crp_reduction
-  crp_check crp_sat crp_scene_check crp_verify)
+  crp_check crp_sat crp_scene_check crp_verify crp_bench)

@@ -3,8 +3,9 @@
 // crp_mpsat (files, validation, embedding, generators, enumerator, drawing)
 // and crp_sat (CryptoMiniSat ground truth). Exit codes: 0 ok, 2 usage,
 // 3 invalid input; solve prints SAT-competition lines and exits 10 (SAT)
-// or 20 (UNSAT).
+// or 20 (UNSAT) (kExitSat, kExitUnsat of crp/error.hpp).
 #include "command.hpp"
+#include "output.hpp"
 
 #include <crp/error.hpp>
 #include <crp/mpsat.hpp>
@@ -17,9 +18,8 @@
 #include <map>
 #include <sstream>
 
+namespace crp::cli {
 namespace {
-
-using namespace crp;
 
 mpsat::Formula load(const std::string& path) {
   if (path == "-") {
@@ -27,17 +27,6 @@ mpsat::Formula load(const std::string& path) {
     return mpsat::parse(text, "<stdin>");
   }
   return mpsat::read_file(path);
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  if (path.empty() || path == "-") {
-    std::cout << text;
-    return;
-  }
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw InputError(path + ": cannot write file");
 }
 
 std::string model_lines(const std::vector<bool>& model, int n) {
@@ -75,11 +64,7 @@ std::vector<double> parse_mix(const std::string& s) {
   return mix;
 }
 
-void add_mpsat(CLI::App& root, int* exit_code) {
-  auto* mp = root.add_subcommand("mpsat", "monotone planar 3-SAT formulas (paper Section 4.1)");
-  mp->require_subcommand(1);
-
-  // check
+void add_mpsat_check(CLI::App* mp, int* exit_code) {
   {
     auto* c = mp->add_subcommand("check", "validate an MPSAT file (exit 0 valid, 3 invalid)");
     auto file = std::make_shared<std::string>();
@@ -93,7 +78,9 @@ void add_mpsat(CLI::App& root, int* exit_code) {
       *exit_code = kExitOk;
     });
   }
-  // solve
+}
+
+void add_mpsat_solve(CLI::App* mp, int* exit_code) {
   {
     auto* c = mp->add_subcommand("solve", "decide satisfiability with CryptoMiniSat (exit 10 SAT, 20 UNSAT, 3 invalid)");
     auto file = std::make_shared<std::string>();
@@ -103,14 +90,16 @@ void add_mpsat(CLI::App& root, int* exit_code) {
       const auto a = sat::solve(f.num_vars, f.clauses);
       if (a.satisfiable) {
         std::cout << "s SATISFIABLE\n" << model_lines(a.model, f.num_vars);
-        *exit_code = 10;
+        *exit_code = kExitSat;
       } else {
         std::cout << "s UNSATISFIABLE\n";
-        *exit_code = 20;
+        *exit_code = kExitUnsat;
       }
     });
   }
-  // gen
+}
+
+void add_mpsat_gen(CLI::App* mp, int* exit_code) {
   {
     auto* c = mp->add_subcommand("gen", "write a random valid MPSAT formula with its order line");
     struct Opts {
@@ -154,12 +143,14 @@ void add_mpsat(CLI::App& root, int* exit_code) {
         for (int v = 1; v <= f.num_vars; ++v) line.append(rep.planted[v] ? " " : " -").append(std::to_string(v));
         f.comments.push_back(line);
       }
-      write_text(o->out, mpsat::to_dimacs(f));
+      write_output(o->out, mpsat::to_dimacs(f));
       if (!o->out.empty() && o->out != "-") std::cerr << "wrote " << o->out << " (seed " << o->seed << ")\n";
       *exit_code = kExitOk;
     });
   }
-  // render
+}
+
+void add_mpsat_render(CLI::App* mp, int* exit_code) {
   {
     auto* c = mp->add_subcommand("render", "draw the embedding as in the paper's Fig. 4 (.svg, .png or .pdf)");
     auto file = std::make_shared<std::string>();
@@ -168,11 +159,13 @@ void add_mpsat(CLI::App& root, int* exit_code) {
     c->add_option("-o,--output", *out, "output drawing: OUT.svg, OUT.png or OUT.pdf")->required();
     c->callback([file, out, exit_code] {
       const auto f = load(*file);
-      mpsat::render(f, *out);
+      write_rendered(*out, [&](const std::string& tmp) { mpsat::render(f, tmp); });
       *exit_code = kExitOk;
     });
   }
-  // enum
+}
+
+void add_mpsat_enum(CLI::App* mp, int* exit_code) {
   {
     auto* c = mp->add_subcommand("enum", "enumerate every valid formula up to the given sizes and count SAT/UNSAT");
     struct Opts {
@@ -197,7 +190,7 @@ void add_mpsat(CLI::App& root, int* exit_code) {
         auto& cell = table[{f.num_vars, f.clauses.size()}];
         (s ? cell.first : cell.second)++;
         if (!o->dir.empty())
-          write_text(o->dir + "/v" + std::to_string(f.num_vars) + "-" + std::to_string(index) + ".cnf", mpsat::to_dimacs(f));
+          write_output(o->dir + "/v" + std::to_string(f.num_vars) + "-" + std::to_string(index) + ".cnf", mpsat::to_dimacs(f));
         ++index;
       }
       std::cout << "vars clauses formulas sat unsat\n";
@@ -214,6 +207,16 @@ void add_mpsat(CLI::App& root, int* exit_code) {
   }
 }
 
-const crp::cli::Registrar registrar{add_mpsat};
-
 }  // namespace
+
+void add_mpsat(CLI::App& root, int* exit_code) {
+  auto* mp = root.add_subcommand("mpsat", "monotone planar 3-SAT formulas (paper Section 4.1)");
+  mp->require_subcommand(1);
+  add_mpsat_check(mp, exit_code);
+  add_mpsat_solve(mp, exit_code);
+  add_mpsat_gen(mp, exit_code);
+  add_mpsat_render(mp, exit_code);
+  add_mpsat_enum(mp, exit_code);
+}
+
+}  // namespace crp::cli

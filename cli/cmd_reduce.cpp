@@ -3,8 +3,10 @@
 // Fig. 6, the forward certificate of Lemma 1 (--plan-for) and the backward
 // map of a plan file to an assignment (--decode). docs/reduction.md.
 #include "command.hpp"
+#include "output.hpp"
 
 #include <crp/error.hpp>
+#include <crp/format.hpp>
 #include <crp/mpsat.hpp>
 #include <crp/reduction.hpp>
 #include <crp/sat.hpp>
@@ -32,13 +34,6 @@ struct ReduceArgs {
   std::string plan_for, plan_out;
   std::string decode_plan;
 };
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream os(path, std::ios::binary);
-  if (!os) throw InputError(path + ": cannot open for writing");
-  os << text;
-  if (!os.good()) throw InputError(path + ": write failed");
-}
 
 reduction::Params params_from(const ReduceArgs& a) {
   reduction::Params p;
@@ -129,14 +124,15 @@ int run_reduce(const ReduceArgs& a) {
   // Everything was computed; now write.
   Instance inst = r.instance;
   inst.name = a.file.substr(a.file.find_last_of('/') == std::string::npos ? 0 : a.file.find_last_of('/') + 1);
-  write_text(a.abstract_out, instance_to_json(inst).dump(1) + "\n");
-  if (!a.svg_out.empty()) reduction::render(r, a.svg_out);
-  if (!a.png_out.empty()) reduction::render(r, a.png_out);
+  write_output(a.abstract_out, instance_to_json(inst).dump(1) + "\n");
+  for (const std::string* out : {&a.svg_out, &a.png_out})
+    if (!out->empty()) write_rendered(*out, [&](const std::string& tmp) { reduction::render(r, tmp); });
   for (const auto& w : r.warnings) std::cerr << "crp reduce: warning: " << w << "\n";
   std::cout << "reduced " << a.file << ": " << r.instance.objects.size() << " objects, " << p.exits << " exits, "
             << r.n << " variable gadgets, " << r.m << " clause gadgets (construction " << a.construction << ")\n"
-            << "w1=" << r.params.w1 << " w2=" << r.params.w2 << " eps=" << r.params.eps << " bound=" << r.bound
-            << " threshold=" << r.threshold << " unsat_gap=" << r.unsat_gap << "\n";
+            << "w1=" << fmt::general(r.params.w1) << " w2=" << fmt::general(r.params.w2) << " eps=" << fmt::general(r.params.eps)
+            << " bound=" << fmt::general(r.bound)
+            << " threshold=" << fmt::general(r.threshold) << " unsat_gap=" << fmt::general(r.unsat_gap) << "\n";
   for (const auto& e : r.instance.meta["eliminated"])
     std::cout << "eliminated x" << e["var"].get<int>() << " (" << e["why"].get<std::string>() << ", set "
               << (e["value"].get<bool>() ? "true" : "false") << ")\n";
@@ -150,10 +146,9 @@ int run_reduce(const ReduceArgs& a) {
     }
     double cost = 0;
     for (const Step& s : plan) cost += s.cost;
-    if (a.plan_out.empty()) std::cout << text;
-    else {
-      write_text(a.plan_out, text);
-      std::cout << "forward plan: cost " << cost << " <= threshold " << r.threshold << ", wrote " << a.plan_out << "\n";
+    write_output(a.plan_out, text);
+    if (!a.plan_out.empty()) {
+      std::cout << "forward plan: cost " << fmt::general(cost) << " <= threshold " << fmt::general(r.threshold) << ", wrote " << a.plan_out << "\n";
     }
   }
   if (!a.decode_plan.empty()) {
@@ -161,14 +156,16 @@ int run_reduce(const ReduceArgs& a) {
     double cost = 0;
     for (const Step& s : decoded_plan) cost += s.cost;
     const bool ok = reduction::satisfies(f, d.assignment);
-    std::cout << "decoded " << a.decode_plan << " (cost " << cost << (cost <= r.threshold ? " <= " : " > ")
+    std::cout << "decoded " << a.decode_plan << " (cost " << fmt::general(cost) << (cost <= r.threshold ? " <= " : " > ")
               << "T): " << model_line(d.assignment) << (ok ? " satisfies" : " does NOT satisfy") << " the formula"
               << (d.exactly_one ? "" : " (some variable had both or neither literal object before the cap)") << "\n";
   }
   return kExitOk;
 }
 
-const Registrar reg([](CLI::App& root, int* exit_code) {
+}  // namespace
+
+void add_reduce(CLI::App& root, int* exit_code) {
   auto a = std::make_shared<ReduceArgs>();
   CLI::App* c = root.add_subcommand("reduce", "MPSAT formula -> the paper's gadget CRP instance (Theorem 1 / Corollary 1)");
   c->add_option("file", a->file, "MPSAT formula (DIMACS + optional c mpsat-order line)")->required();
@@ -186,7 +183,6 @@ const Registrar reg([](CLI::App& root, int* exit_code) {
   c->add_option("--plan", a->plan_out, "where --plan-for writes the crp-plan (default stdout)");
   c->add_option("--decode", a->decode_plan, "a crp-plan for this instance: print the assignment it encodes");
   c->callback([a, exit_code] { *exit_code = run_reduce(*a); });
-});
+}
 
-}  // namespace
 }  // namespace crp::cli

@@ -1,10 +1,13 @@
 // `crp scene solve|gen|import|info|render`: the geometric pipeline of paper
 // Section 3.2 on the command line (docs/scene.md). Thin glue over
 // crp_geometry; errors are InputError (exit 3) or UsageError (exit 2).
+// `crp scene solve` is the verb of cmd_solve.cpp (add_solve_verb); `crp render`
+// is `crp scene render` (add_render_verb below).
 #include "command.hpp"
-
+#include "output.hpp"
 
 #include <crp/error.hpp>
+#include <crp/format.hpp>
 #include <crp/geometry.hpp>
 #include <crp/solver.hpp>
 
@@ -16,33 +19,11 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <unistd.h>
 
 namespace crp::cli {
 namespace {
 
 using nlohmann::json;
-
-void write_text(const std::string& path, const std::string& text) {
-  if (path.empty() || path == "-") {
-    std::cout << text << std::flush;
-    return;
-  }
-  const std::string tmp = path + ".tmp-crp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": cannot write output file");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write output file");
-  }
-}
 
 json read_json(const std::string& path) {
   std::ifstream in(path);
@@ -54,43 +35,6 @@ json read_json(const std::string& path) {
   } catch (const json::parse_error& e) {
     throw InputError(path + ": not valid JSON: " + e.what());
   }
-}
-
-struct SolveArgs {
-  std::string file, solver = "astar", out;
-  double time_limit = 0;
-  std::uint64_t seed = 1, max_states = 0;
-};
-
-int run_solve(const SolveArgs& a, CLI::App* sub) {
-  SolverChoice choice = parse_solver_spec(a.solver);
-  RunOptions opt;
-  opt.seed = a.seed;
-  if (sub->count("--time-limit")) {
-    if (!std::isfinite(a.time_limit) || a.time_limit <= 0) throw UsageError("--time-limit must be > 0 seconds");
-    opt.limits.time_limit_s = a.time_limit;
-  }
-  if (sub->count("--max-states")) {
-    if (a.max_states == 0) throw UsageError("--max-states must be at least 1");
-    opt.limits.max_states = a.max_states;
-  }
-  geo::Scene s = geo::read_scene(a.file);
-  auto t0 = std::chrono::steady_clock::now();
-  geo::SceneProblem p(s);
-  double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  Result r = solve(p, choice, opt);
-  json plan = geo::scene_plan_to_json(p, choice, opt, r);
-  auto st = p.stats();
-  plan["oracle"] = {{"build_s", build_s},     {"queries", st.queries}, {"cache_hits", st.cache_hits},
-                    {"dijkstra_runs", st.dijkstra_runs}, {"nodes", st.nodes}, {"edges", st.edges}};
-  write_text(a.out, plan.dump(2) + "\n");
-  std::cerr << "crp scene solve: solver=" << choice.info->name << " seed=" << plan.value("seed", a.seed)
-            << " status=" << status_name(r.status);
-  if (plan.contains("cost")) std::cerr << " cost=" << r.cost;
-  std::cerr << " expanded=" << r.expanded << " time_s=" << r.time_s << " oracle_build_s=" << build_s;
-  if (!r.stop_reason.empty()) std::cerr << " stop=" << r.stop_reason;
-  std::cerr << "\n";
-  return kExitOk;
 }
 
 int run_info(const std::string& file, bool groups) {
@@ -113,10 +57,10 @@ int run_info(const std::string& file, bool groups) {
   std::cout << "scene " << (s.name.empty() ? file : s.name) << ": " << s.objects.size() << " objects, "
             << s.obstacles.size() << " obstacles, " << s.exits.size() << " exits, start " << s.exits[s.start].name
             << "\n"
-            << "robot radius " << s.robot.radius << " (planning " << s.robot.planning_radius() << "), disc "
+            << "robot radius " << fmt::general(s.robot.radius) << " (planning " << fmt::general(s.robot.planning_radius()) << "), disc "
             << s.planner.disc_sides << "-gon\n"
             << "grasps sampled " << grasps << "; removable now " << now << "; removable at all " << ever << "\n"
-            << "visibility graph: " << st.nodes << " nodes, " << st.edges << " edges, built in " << build_s << " s\n";
+            << "visibility graph: " << st.nodes << " nodes, " << st.edges << " edges, built in " << fmt::general(build_s) << " s\n";
   if (!groups) return kExitOk;
   t0 = std::chrono::steady_clock::now();
   const geo::IndependentGroups g = geo::independent_groups(p);
@@ -125,7 +69,7 @@ int run_info(const std::string& file, bool groups) {
   for (const auto& grp : g.groups) largest = std::max(largest, grp.size());
   std::cout << "independent groups: " << g.groups.size() << " (largest " << largest << ")"
             << (g.fallback ? ", fallback to one group (a cap was reached)" : "") << "; " << g.states
-            << " states compared, " << g.queries << " oracle queries, " << g.merges << " merges, " << group_s
+            << " states compared, " << g.queries << " oracle queries, " << g.merges << " merges, " << fmt::general(group_s)
             << " s\n";
   return kExitOk;
 }
@@ -141,7 +85,7 @@ int run_render(const std::string& file, const std::string& plan_file, const std:
     if (!plan.is_object() || plan.value("format", "") != "crp-plan") throw InputError(plan_file + ": not a crp-plan");
     pp = &plan;
   }
-  if (!out.empty()) geo::render(s, pp, out, -1, pixels);
+  if (!out.empty()) write_rendered(out, [&](const std::string& tmp) { geo::render(s, pp, tmp, -1, pixels); });
   if (!frames.empty()) {
     if (!pp || !plan.contains("steps")) throw UsageError("--frames needs a plan with steps");
     std::filesystem::create_directories(frames);
@@ -149,101 +93,96 @@ int run_render(const std::string& file, const std::string& plan_file, const std:
     for (int i = 0; i <= n; ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "/step-%03d.png", i);
-      geo::render(s, pp, frames + name, i, pixels);
+      write_rendered(frames + name, [&](const std::string& tmp) { geo::render(s, pp, tmp, i, pixels); });
     }
     std::cout << "wrote " << n + 1 << " frames to " << frames << "\n";
   }
   return kExitOk;
 }
 
+// `crp scene render` and `crp render`: one verb under two parents.
+void add_render_verb(CLI::App& parent, int* exit_code) {
+  struct Args {
+    std::string file, plan, out, frames;
+    int pixels = 900;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* sub = parent.add_subcommand("render", "draw a scene and optionally a plan (PNG or SVG)");
+  sub->add_option("FILE", a->file, "crp-scene (JSON)")->required();
+  sub->add_option("PLAN", a->plan, "crp-plan from `crp solve` / `crp scene solve`");
+  sub->add_option("-o,--output", a->out, "output .png or .svg");
+  sub->add_option("--frames", a->frames, "write one PNG per step into this directory");
+  sub->add_option("--pixels", a->pixels, "image size")->capture_default_str();
+  sub->callback([a, exit_code] { *exit_code = run_render(a->file, a->plan, a->out, a->frames, a->pixels); });
+}
+
+void add_scene_gen(CLI::App& scene, int* exit_code) {
+  auto sp = std::make_shared<geo::SceneGenSpec>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* sub = scene.add_subcommand("gen", "generate a seeded scene (paper Section 6.1 settings)");
+  sub->add_option("--setting", sp->setting, "S|C, R|A, O|N, e.g. SRN")->capture_default_str();
+  sub->add_option("--objects", sp->objects, "number of objects, 1..100")->capture_default_str();
+  sub->add_option("--exits", sp->exits, "number of exits, 1..4")->capture_default_str();
+  sub->add_option("--obstacles", sp->obstacles, "static rectangular obstacles, 0..20")->capture_default_str();
+  sub->add_option("--pieces", sp->pieces, "fraction of Tetris-like pieces, 0..1")->capture_default_str();
+  sub->add_option("--size", sp->size, "workspace side (0: from the object count)")->capture_default_str();
+  sub->add_option("--seed", sp->seed, "random seed (stored in meta.generator)")->capture_default_str();
+  sub->add_option("-o,--output", *out, "output file (default: stdout)");
+  sub->callback([sp, out, exit_code] {
+    geo::Scene s = geo::generate_scene(*sp);
+    write_output(*out, geo::scene_to_json(s).dump(2) + "\n");
+    std::cerr << "crp scene gen: setting=" << sp->setting << " objects=" << sp->objects << " exits=" << sp->exits
+              << " seed=" << sp->seed << "\n";
+    *exit_code = kExitOk;
+  });
+}
+
+void add_scene_import(CLI::App& scene, int* exit_code) {
+  struct Args {
+    std::string file, out;
+    geo::ImportOptions opt;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* sub = scene.add_subcommand("import", "import the paper authors' test-case text format");
+  sub->add_option("FILE", a->file, "authors' test case (text)")->required();
+  sub->add_option("--exit", a->opt.exits, "top|bottom|left|right|x1,y1,x2,y2 (repeatable; default: top)");
+  sub->add_option("--exit-width", a->opt.exit_width, "width of side exits (default 4 x robot radius)");
+  sub->add_option("--max-opening", a->opt.gripper.max_opening, "gripper opening")->capture_default_str();
+  sub->add_option("-o,--output", a->out, "output crp-scene (default: stdout)");
+  sub->callback([a, exit_code] {
+    std::ifstream in(a->file);
+    if (!in) throw InputError(a->file + ": cannot open file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    geo::Scene s = geo::import_authors(ss.str(), a->opt, std::filesystem::path(a->file).filename().string());
+    write_output(a->out, geo::scene_to_json(s).dump(2) + "\n");
+    *exit_code = kExitOk;
+  });
+}
+
+void add_scene_info(CLI::App& scene, int* exit_code) {
+  auto file = std::make_shared<std::string>();
+  auto groups = std::make_shared<bool>(false);
+  CLI::App* sub = scene.add_subcommand("info", "validate a scene and print its pipeline statistics");
+  sub->add_option("FILE", *file, "crp-scene (JSON)")->required();
+  sub->add_flag("--groups", *groups,
+                "also prove the independent object groups astar clusters by (oracle queries: can take seconds)");
+  sub->callback([file, groups, exit_code] { *exit_code = run_info(*file, *groups); });
+}
+
 }  // namespace
 
-void add_scene_bench(CLI::App* scene, int* exit_code);  // cmd_scene_bench.cpp
+void add_render(CLI::App& root, int* exit_code) { add_render_verb(root, exit_code); }
 
-namespace {
-
-Registrar reg([](CLI::App& root, int* exit_code) {
+void add_scene(CLI::App& root, int* exit_code) {
   CLI::App* scene = root.add_subcommand("scene", "geometric scenes (crp-scene v1): solve, gen, import, info, render, bench");
   scene->require_subcommand(1);
-  {
-    auto a = std::make_shared<SolveArgs>();
-    CLI::App* sub = scene->add_subcommand("solve", "solve a crp-scene and write a crp-plan with grasps, bases and paths");
-    sub->add_option("FILE", a->file, "crp-scene (JSON)")->required();
-    sub->add_option("--solver", a->solver, "NAME[:key=value,...] (see `crp solvers`)")->capture_default_str();
-    sub->add_option("--time-limit", a->time_limit, "wall-clock limit in seconds");
-    sub->add_option("--seed", a->seed, "random seed (stored in the plan)")->capture_default_str();
-    sub->add_option("--max-states", a->max_states, "cap on stored search states");
-    sub->add_option("-o,--output", a->out, "write the plan here (default: stdout)");
-    sub->callback([a, sub, exit_code] { *exit_code = run_solve(*a, sub); });
-  }
-  {
-    auto sp = std::make_shared<geo::SceneGenSpec>();
-    auto out = std::make_shared<std::string>();
-    CLI::App* sub = scene->add_subcommand("gen", "generate a seeded scene (paper Section 6.1 settings)");
-    sub->add_option("--setting", sp->setting, "S|C, R|A, O|N, e.g. SRN")->capture_default_str();
-    sub->add_option("--objects", sp->objects, "number of objects, 1..100")->capture_default_str();
-    sub->add_option("--exits", sp->exits, "number of exits, 1..4")->capture_default_str();
-    sub->add_option("--obstacles", sp->obstacles, "static rectangular obstacles, 0..20")->capture_default_str();
-    sub->add_option("--pieces", sp->pieces, "fraction of Tetris-like pieces, 0..1")->capture_default_str();
-    sub->add_option("--size", sp->size, "workspace side (0: from the object count)")->capture_default_str();
-    sub->add_option("--seed", sp->seed, "random seed (stored in meta.generator)")->capture_default_str();
-    sub->add_option("-o,--output", *out, "output file (default: stdout)");
-    sub->callback([sp, out, exit_code] {
-      geo::Scene s = geo::generate_scene(*sp);
-      write_text(*out, geo::scene_to_json(s).dump(2) + "\n");
-      std::cerr << "crp scene gen: setting=" << sp->setting << " objects=" << sp->objects << " exits=" << sp->exits
-                << " seed=" << sp->seed << "\n";
-      *exit_code = kExitOk;
-    });
-  }
-  {
-    struct Args {
-      std::string file, out;
-      geo::ImportOptions opt;
-    };
-    auto a = std::make_shared<Args>();
-    CLI::App* sub = scene->add_subcommand("import", "import the paper authors' test-case text format");
-    sub->add_option("FILE", a->file, "authors' test case (text)")->required();
-    sub->add_option("--exit", a->opt.exits, "top|bottom|left|right|x1,y1,x2,y2 (repeatable; default: top)");
-    sub->add_option("--exit-width", a->opt.exit_width, "width of side exits (default 4 x robot radius)");
-    sub->add_option("--max-opening", a->opt.gripper.max_opening, "gripper opening")->capture_default_str();
-    sub->add_option("-o,--output", a->out, "output crp-scene (default: stdout)");
-    sub->callback([a, exit_code] {
-      std::ifstream in(a->file);
-      if (!in) throw InputError(a->file + ": cannot open file");
-      std::stringstream ss;
-      ss << in.rdbuf();
-      geo::Scene s = geo::import_authors(ss.str(), a->opt, std::filesystem::path(a->file).filename().string());
-      write_text(a->out, geo::scene_to_json(s).dump(2) + "\n");
-      *exit_code = kExitOk;
-    });
-  }
-  {
-    auto file = std::make_shared<std::string>();
-    auto groups = std::make_shared<bool>(false);
-    CLI::App* sub = scene->add_subcommand("info", "validate a scene and print its pipeline statistics");
-    sub->add_option("FILE", *file, "crp-scene (JSON)")->required();
-    sub->add_flag("--groups", *groups,
-                  "also prove the independent object groups astar clusters by (oracle queries: can take seconds)");
-    sub->callback([file, groups, exit_code] { *exit_code = run_info(*file, *groups); });
-  }
-  // `crp scene render` and its top-level alias `crp render` (issue 5's spelling).
-  for (CLI::App* parent : {scene, &root}) {
-    struct Args {
-      std::string file, plan, out, frames;
-      int pixels = 900;
-    };
-    auto a = std::make_shared<Args>();
-    CLI::App* sub = parent->add_subcommand("render", "draw a scene and optionally a plan (PNG or SVG)");
-    sub->add_option("FILE", a->file, "crp-scene (JSON)")->required();
-    sub->add_option("PLAN", a->plan, "crp-plan from `crp solve` / `crp scene solve`");
-    sub->add_option("-o,--output", a->out, "output .png or .svg");
-    sub->add_option("--frames", a->frames, "write one PNG per step into this directory");
-    sub->add_option("--pixels", a->pixels, "image size")->capture_default_str();
-    sub->callback([a, exit_code] { *exit_code = run_render(a->file, a->plan, a->out, a->frames, a->pixels); });
-  }
-  add_scene_bench(scene, exit_code);
-});
+  add_solve_verb(*scene, true, exit_code);
+  add_scene_gen(*scene, exit_code);
+  add_scene_import(*scene, exit_code);
+  add_scene_info(*scene, exit_code);
+  add_render_verb(*scene, exit_code);
+  add_scene_bench(*scene, exit_code);
+}
 
-}  // namespace
 }  // namespace crp::cli

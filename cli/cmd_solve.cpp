@@ -3,75 +3,31 @@
 // `crp solvers`, plus `crp export pddl`. Thin glue only: reading and solving
 // live in crp_sequencing, replay checking in crp_check (verify/), and every
 // error is an InputError (exit 3) or UsageError (exit 2) mapped by main.cpp.
-// Outputs are written atomically (temp file + rename): a failure leaves none.
+// Outputs go through cli/output.hpp (atomic; a failure leaves none).
+// `crp scene solve` is the same verb (add_solve_verb) with scene_only set.
 #include "command.hpp"
+#include "output.hpp"
 
 #include <crp/check.hpp>
 #include <crp/scene_check.hpp>
 #include <crp/error.hpp>
 #include <crp/solver.hpp>
 #include <crp/geometry.hpp>
+#include <crp/format.hpp>
 
 #include <charconv>
+#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 
 namespace crp::cli {
 namespace {
 
-std::string shortest(double x) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-
-// Writes `path` and renames it into place; on any failure removes the
-// temporary file and throws InputError naming the path.
-struct PendingFile {
-  std::string path, tmp;
-};
-
-PendingFile stage(const std::string& path, const std::string& content) {
-  PendingFile f{path, path + ".tmp-crp-" + std::to_string(::getpid())};
-  {
-    std::ofstream out(f.tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write output file");
-    out << content;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(f.tmp.c_str());
-      throw InputError(path + ": cannot write output file");
-    }
-  }
-  return f;
-}
-
-void commit(std::vector<PendingFile>& files) {
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    if (std::rename(files[i].tmp.c_str(), files[i].path.c_str()) != 0) {
-      for (std::size_t j = i; j < files.size(); ++j) std::remove(files[j].tmp.c_str());
-      throw InputError(files[i].path + ": cannot write output file (rename failed)");
-    }
-  }
-}
-
-void write_atomically(const std::vector<std::pair<std::string, std::string>>& outputs) {
-  std::vector<PendingFile> staged;
-  try {
-    for (const auto& [path, content] : outputs) staged.push_back(stage(path, content));
-  } catch (...) {
-    for (auto& f : staged) std::remove(f.tmp.c_str());
-    throw;
-  }
-  commit(staged);
-}
+using fmt::shortest;
 
 // ---------------------------------------------------------------- solve ---
 
@@ -104,7 +60,26 @@ std::uint64_t parse_count(const std::string& text, const char* option) {
   return it != doc.end() && it->is_string() ? it->get<std::string>() : "";
 }
 
-int run_solve(const SolveArgs& a, CLI::App* sub) {
+// A crp-scene: the same solvers on the scene cost oracle (paper Section 3.2).
+// `crp scene solve` (scene_only) also records the oracle's statistics.
+nlohmann::json solve_scene(const std::string& file, const SolverChoice& choice, const RunOptions& opt,
+                           bool oracle_stats, Result* r, double* build_s) {
+  geo::Scene scene = geo::read_scene(file);
+  const auto t0 = std::chrono::steady_clock::now();
+  geo::SceneProblem problem(scene);
+  *build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  *r = solve(problem, choice, opt);
+  nlohmann::json plan = geo::scene_plan_to_json(problem, choice, opt, *r);
+  if (oracle_stats) {
+    const auto st = problem.stats();
+    plan["oracle"] = {{"build_s", *build_s},         {"queries", st.queries}, {"cache_hits", st.cache_hits},
+                      {"dijkstra_runs", st.dijkstra_runs}, {"nodes", st.nodes},     {"edges", st.edges}};
+  }
+  return plan;
+}
+
+// The one `solve` verb (`crp solve`, and `crp scene solve` with scene_only).
+int run_solve(const SolveArgs& a, CLI::App* sub, bool scene_only) {
   SolverChoice choice = parse_solver_spec(a.solver);  // UsageError first: nothing read yet
   RunOptions opt;
   opt.seed = parse_count(a.seed, "--seed");
@@ -119,24 +94,21 @@ int run_solve(const SolveArgs& a, CLI::App* sub) {
   }
   Result r;
   nlohmann::json plan;
-  if (declared_format(a.file) == "crp-scene") {  // a geometric scene: same solvers, scene cost oracle
-    geo::Scene scene = geo::read_scene(a.file);
-    geo::SceneProblem problem(scene);
-    r = solve(problem, choice, opt);
-    plan = geo::scene_plan_to_json(problem, choice, opt, r);
+  double build_s = -1;  // scenes only
+  if (scene_only || declared_format(a.file) == "crp-scene") {
+    plan = solve_scene(a.file, choice, opt, scene_only, &r, &build_s);
   } else {
     Instance inst = read_instance(a.file);
     AbstractProblem problem(inst);
     r = solve(problem, choice, opt);
     plan = plan_to_json(problem, inst.name, choice, opt, r);
   }
-  const std::string text = plan.dump(2) + "\n";
-  if (a.out.empty() || a.out == "-") std::cout << text << std::flush;
-  else write_atomically({{a.out, text}});
-  std::cerr << "crp solve: solver=" << choice.info->name << " seed=" << plan.value("seed", opt.seed)
-            << " status=" << status_name(r.status);
+  write_output(a.out, plan.dump(2) + "\n");
+  std::cerr << (scene_only ? "crp scene solve" : "crp solve") << ": solver=" << choice.info->name
+            << " seed=" << plan.value("seed", opt.seed) << " status=" << status_name(r.status);
   if (plan.contains("cost")) std::cerr << " cost=" << shortest(r.cost);
-  std::cerr << " expanded=" << r.expanded << " time_s=" << r.time_s;
+  std::cerr << " expanded=" << r.expanded << " time_s=" << fmt::general(r.time_s);
+  if (scene_only) std::cerr << " oracle_build_s=" << fmt::general(build_s);
   if (!r.stop_reason.empty()) std::cerr << " stop=" << r.stop_reason;
   std::cerr << "\n";
   return kExitOk;
@@ -169,7 +141,7 @@ int run_scene_check(const CheckArgs& a) {
   opt.footprint = a.footprint;
   scene_check::Report r = scene_check::check_files(a.instance, a.plan, opt);
   if (!r.readable) throw InputError(r.message);
-  if (!a.report.empty()) write_atomically({{a.report, scene_check::report_json(r)}});
+  if (!a.report.empty()) write_outputs({{a.report, scene_check::report_json(r)}});
   std::cout << scene_check::report_table(r) << std::flush;
   if (!r.ok) {
     std::cout << "invalid: " << r.message << "\n";
@@ -218,64 +190,65 @@ int run_export_pddl(const std::string& instance, const std::string& domain, cons
     throw UsageError("--scale must be a finite number > 0, got " + shortest(scale));
   Instance inst = read_instance(instance);
   PddlText t = to_pddl(inst, scale_given ? scale : 0.0);
-  write_atomically({{domain, t.domain}, {problem, t.problem}});
+  write_outputs({{domain, t.domain}, {problem, t.problem}});
   std::cout << "scale=" << shortest(t.scale) << "\n";
   return kExitOk;
 }
 
-CLI::App* find_or_add(CLI::App& root, const std::string& name, const std::string& help) {
-  for (CLI::App* s : root.get_subcommands([](CLI::App*) { return true; }))
-    if (s->get_name() == name) return s;
-  return root.add_subcommand(name, help);
+}  // namespace
+
+void add_solve_verb(CLI::App& parent, bool scene_only, int* exit_code) {
+  auto a = std::make_shared<SolveArgs>();
+  CLI::App* sub = scene_only
+      ? parent.add_subcommand("solve", "solve a crp-scene and write a crp-plan with grasps, bases and paths")
+      : parent.add_subcommand("solve", "solve a crp-abstract instance (or a crp-scene) and write a crp-plan");
+  sub->add_option("FILE", a->file, scene_only ? "crp-scene (JSON)" : "crp-abstract instance or crp-scene (JSON)")
+      ->required();
+  sub->add_option("--solver", a->solver, "NAME[:key=value,...] (see `crp solvers`)")->capture_default_str();
+  sub->add_option("--time-limit", a->time_limit, "wall-clock limit in seconds");
+  sub->add_option("--seed", a->seed, "random seed (stored in the plan)")->capture_default_str();
+  sub->add_option("--max-states", a->max_states, "cap on stored search states");
+  sub->add_option("-o,--output", a->out, "write the plan here (default: stdout)");
+  sub->callback([a, sub, scene_only, exit_code] { *exit_code = run_solve(*a, sub, scene_only); });
 }
 
-Registrar reg([](CLI::App& root, int* exit_code) {
-  {
-    auto a = std::make_shared<SolveArgs>();
-    CLI::App* sub = root.add_subcommand("solve", "solve a crp-abstract instance (or a crp-scene) and write a crp-plan");
-    sub->add_option("FILE", a->file, "crp-abstract instance or crp-scene (JSON)")->required();
-    sub->add_option("--solver", a->solver, "NAME[:key=value,...] (see `crp solvers`)")->capture_default_str();
-    sub->add_option("--time-limit", a->time_limit, "wall-clock limit in seconds");
-    sub->add_option("--seed", a->seed, "random seed (stored in the plan)")->capture_default_str();
-    sub->add_option("--max-states", a->max_states, "cap on stored search states");
-    sub->add_option("-o,--output", a->out, "write the plan here (default: stdout)");
-    sub->callback([a, sub, exit_code] { *exit_code = run_solve(*a, sub); });
-  }
-  {
-    auto a = std::make_shared<CheckArgs>();
-    CLI::App* sub = root.add_subcommand("check", "replay a crp-plan against its instance (independent checker)");
-    sub->add_option("INSTANCE", a->instance, "crp-abstract instance or crp-scene (JSON)")->required();
-    sub->add_option("PLAN", a->plan, "crp-plan (JSON)")->required();
-    sub->add_option("--tolerance", a->tolerance, "scene: fail when RRT* is longer than a step's claim by more (relative)")
-        ->capture_default_str();
-    sub->add_option("--rrt-iterations", a->rrt_iterations, "scene: counted RRT* iterations per leg")->capture_default_str();
-    sub->add_option("--seed", a->seed, "scene: OMPL seed (stored in the report)")->capture_default_str();
-    sub->add_flag("--footprint", a->footprint, "scene: also plan the rectangular robot.footprint in SE(2)");
-    sub->add_option("--report", a->report, "scene: write the JSON report (every step, seed, options) here");
-    sub->callback([a, sub, exit_code] { *exit_code = run_check(*a, sub); });
-  }
-  {
-    CLI::App* sub = root.add_subcommand("solvers", "list every solver with its parameters");
-    sub->callback([exit_code] { *exit_code = run_solvers(); });
-  }
-  {
-    CLI::App* ex = find_or_add(root, "export", "export an instance to another format");
-    ex->require_subcommand(1);
-    struct Args {
-      std::string instance, domain, problem;
-      double scale = 0.0;
-    };
-    auto a = std::make_shared<Args>();
-    CLI::App* sub = ex->add_subcommand("pddl", "write a classical planning task with action costs");
-    sub->add_option("INSTANCE", a->instance, "crp-abstract instance (JSON)")->required();
-    sub->add_option("DOMAIN", a->domain, "output PDDL domain file")->required();
-    sub->add_option("PROBLEM", a->problem, "output PDDL problem file")->required();
-    CLI::Option* sc = sub->add_option("--scale", a->scale, "cost multiplier before rounding (default: automatic)");
-    sub->callback([a, sc, exit_code] {
-      *exit_code = run_export_pddl(a->instance, a->domain, a->problem, a->scale, sc->count() > 0);
-    });
-  }
-});
+void add_solve(CLI::App& root, int* exit_code) { add_solve_verb(root, false, exit_code); }
 
-}  // namespace
+void add_check(CLI::App& root, int* exit_code) {
+  auto a = std::make_shared<CheckArgs>();
+  CLI::App* sub = root.add_subcommand("check", "replay a crp-plan against its instance (independent checker)");
+  sub->add_option("INSTANCE", a->instance, "crp-abstract instance or crp-scene (JSON)")->required();
+  sub->add_option("PLAN", a->plan, "crp-plan (JSON)")->required();
+  sub->add_option("--tolerance", a->tolerance, "scene: fail when RRT* is longer than a step's claim by more (relative)")
+      ->capture_default_str();
+  sub->add_option("--rrt-iterations", a->rrt_iterations, "scene: counted RRT* iterations per leg")->capture_default_str();
+  sub->add_option("--seed", a->seed, "scene: OMPL seed (stored in the report)")->capture_default_str();
+  sub->add_flag("--footprint", a->footprint, "scene: also plan the rectangular robot.footprint in SE(2)");
+  sub->add_option("--report", a->report, "scene: write the JSON report (every step, seed, options) here");
+  sub->callback([a, sub, exit_code] { *exit_code = run_check(*a, sub); });
+}
+
+void add_solvers(CLI::App& root, int* exit_code) {
+  CLI::App* sub = root.add_subcommand("solvers", "list every solver with its parameters");
+  sub->callback([exit_code] { *exit_code = run_solvers(); });
+}
+
+void add_export(CLI::App& root, int* exit_code) {
+  CLI::App* ex = root.add_subcommand("export", "export an instance to another format");
+  ex->require_subcommand(1);
+  struct Args {
+    std::string instance, domain, problem;
+    double scale = 0.0;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* sub = ex->add_subcommand("pddl", "write a classical planning task with action costs");
+  sub->add_option("INSTANCE", a->instance, "crp-abstract instance (JSON)")->required();
+  sub->add_option("DOMAIN", a->domain, "output PDDL domain file")->required();
+  sub->add_option("PROBLEM", a->problem, "output PDDL problem file")->required();
+  CLI::Option* sc = sub->add_option("--scale", a->scale, "cost multiplier before rounding (default: automatic)");
+  sub->callback([a, sc, exit_code] {
+    *exit_code = run_export_pddl(a->instance, a->domain, a->problem, a->scale, sc->count() > 0);
+  });
+}
+
 }  // namespace crp::cli

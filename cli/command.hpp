@@ -1,22 +1,32 @@
 // The crp binary is a thin shell over the libraries. Each cli/cmd_*.cpp file
-// registers its subcommands here through a static Registrar, so modules can
-// add commands without touching main.cpp. Handlers return the process exit
-// code; crp::InputError -> 3 and crp::UsageError -> 2 are mapped in main.cpp.
+// exposes `add_*` functions that add its commands to a parent CLI11 app;
+// main.cpp calls them from one ordered table (the order `crp --help` shows).
+// Handlers store the process exit code (crp/error.hpp) into `*exit_code`;
+// crp::InputError and crp::UsageError are mapped in main.cpp.
 #pragma once
 #include <CLI/CLI.hpp>
-#include <functional>
-#include <vector>
 
 namespace crp::cli {
 
-// Called once with the root app; it adds subcommands and sets, for each,
-// a callback that stores the exit code into `*exit_code`.
-using CommandAdder = std::function<void(CLI::App& root, int* exit_code)>;
+// cmd_solve.cpp
+void add_solve(CLI::App& root, int* exit_code);     // crp solve
+void add_check(CLI::App& root, int* exit_code);     // crp check
+void add_solvers(CLI::App& root, int* exit_code);   // crp solvers
+void add_export(CLI::App& root, int* exit_code);    // crp export pddl
+// The one `solve` verb: `crp solve` and `crp scene solve` (scene_only: the
+// file is read as a crp-scene and the plan gets the oracle's statistics).
+void add_solve_verb(CLI::App& parent, bool scene_only, int* exit_code);
 
-std::vector<CommandAdder>& command_adders();
+// cmd_scene.cpp
+void add_render(CLI::App& root, int* exit_code);    // crp render (alias of crp scene render)
+void add_scene(CLI::App& root, int* exit_code);     // crp scene solve|gen|import|info|render|bench
+// cmd_scene_bench.cpp
+void add_scene_bench(CLI::App& scene, int* exit_code);
 
-struct Registrar {
-  explicit Registrar(CommandAdder adder) { command_adders().push_back(std::move(adder)); }
-};
+// cmd_mpsat.cpp, cmd_reduce.cpp, cmd_verify.cpp, cmd_bench.cpp
+void add_mpsat(CLI::App& root, int* exit_code);
+void add_reduce(CLI::App& root, int* exit_code);
+void add_verify(CLI::App& root, int* exit_code);
+void add_bench(CLI::App& root, int* exit_code);
 
 }  // namespace crp::cli

@@ -1,25 +1,61 @@
-// Entry point of the `crp` binary: builds the CLI11 app from every registered
-// command module and maps errors to the documented exit codes
-// (0 ok, 1 invalid plan, 2 usage, 3 input error; mpsat solve uses 10/20).
+// Entry point of the `crp` binary: the ordered command table, `--version`,
+// and the mapping of errors to the exit codes of crp/error.hpp
+// (docs/formats.md#exit-codes).
 #include "command.hpp"
+#include "output.hpp"
 
 #include <crp/error.hpp>
 
 #include <exception>
 #include <iostream>
+#include <string>
 
-namespace crp::cli {
-std::vector<CommandAdder>& command_adders() {
-  static std::vector<CommandAdder> adders;
-  return adders;
+namespace {
+
+using AddCommand = void (*)(CLI::App& root, int* exit_code);
+
+// The commands in the order `crp --help` lists them: the abstract-instance
+// contract first, then the geometry, the reduction and the harnesses.
+constexpr AddCommand kCommands[] = {
+    crp::cli::add_solve,   crp::cli::add_check,  crp::cli::add_solvers, crp::cli::add_export,
+    crp::cli::add_scene,   crp::cli::add_render, crp::cli::add_mpsat,   crp::cli::add_reduce,
+    crp::cli::add_verify,  crp::cli::add_bench,
+};
+
+// The first command word that names no subcommand ("bogus" in `crp bogus`,
+// "scene bogus" in `crp scene bogus`), or "" when the words are all known.
+std::string unknown_command(CLI::App& app, int argc, char** argv, std::string* parent) {
+  CLI::App* cur = &app;
+  std::string path;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') break;
+    auto subs = cur->get_subcommands([](CLI::App*) { return true; });
+    if (subs.empty()) break;
+    CLI::App* next = nullptr;
+    for (CLI::App* s : subs)
+      if (s->check_name(word)) next = s;
+    if (!next) {
+      *parent = path;
+      return path.empty() ? word : path + " " + word;
+    }
+    path = path.empty() ? word : path + " " + word;
+    cur = next;
+  }
+  return "";
 }
-}  // namespace crp::cli
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"crp: clutter removal problem toolkit (reduction, solvers, checkers)"};
   app.require_subcommand(1);
-  int exit_code = 0;
-  for (auto& add : crp::cli::command_adders()) add(app, &exit_code);
+  app.set_version_flag("--version", std::string("crp ") + CRP_VERSION, "print the version and exit");
+  int exit_code = crp::kExitOk;
+  for (AddCommand add : kCommands) add(app, &exit_code);
+  std::string parent;
+  const std::string unknown = unknown_command(app, argc, argv, &parent);
+  if (!unknown.empty())
+    throw crp::UsageError("unknown command '" + unknown + "' (see crp " + (parent.empty() ? "" : parent + " ") +
+                          "--help)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -29,8 +65,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "crp: usage error: " << e.what() << "\n";
-    return crp::kExitUsage;
+    throw crp::UsageError(e.what());
+  }
+  crp::cli::check_stdout();
+  return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
   } catch (const crp::UsageError& e) {
     std::cerr << "crp: usage error: " << e.what() << "\n";
     return crp::kExitUsage;
@@ -39,7 +84,6 @@ int main(int argc, char** argv) {
     return crp::kExitInput;
   } catch (const std::exception& e) {
     std::cerr << "crp: internal error: " << e.what() << "\n";
-    return 4;
+    return crp::kExitInternal;
   }
-  return exit_code;
 }

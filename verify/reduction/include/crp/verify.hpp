@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -81,5 +82,51 @@ struct PlanSpace {
 PlanSpace plan_space(const Instance& inst, int pivot_object, double limit,
                      const std::function<bool(std::uint32_t before_pivot, double cost)>& visit,
                      std::vector<Step>* witness);
+
+// ---- the campaign of `crp verify reduction` (verify_campaign.cpp) ---------
+// Formulas from files, random ones (mpsat::generate with sizes drawn from the
+// ranges) and every small one (mpsat::enumerate), each checked with 3 and/or
+// 2 exits; failures shrunk and written as counterexample files. The field
+// names are the command line's options (docs/reduction.md).
+struct CampaignSpec {
+  std::vector<std::string> files;
+  int random = 0;
+  int vars_min = 1, vars_max = 5, clauses_min = 1, clauses_max = 6;
+  std::uint64_t seed = 1;
+  bool exhaustive = false;
+  int max_vars = 3, max_clauses = 4;
+  std::string exits = "3";                       // "3", "2" or "both"
+  std::string cex_dir = "counterexamples";
+  bool no_shrink = false;
+  std::string construction = "normalised";       // or "paper"
+  std::string gray = "lowest";                   // or "all"
+  bool no_extras = false;
+  std::string solver = "astar";
+  int dp_max = 0;
+  int allplans_max = 16;
+  int permutations = 1;
+  int models = 64;
+  std::uint64_t max_states = 5'000'000;
+  std::uint64_t max_expansions = 0;              // 0: no budget
+};
+
+// Where the campaign talks: `log` gets one FAIL block per failure and, when
+// `progress`, a progress bar; `write_file(path, text)` writes each
+// counterexample file (the caller creates directories and writes atomically).
+struct CampaignIO {
+  std::ostream* log = nullptr;
+  bool progress = false;
+  std::function<void(const std::string& path, const std::string& text)> write_file;
+};
+
+struct CampaignResult {
+  std::string summary;      // the lines `crp verify reduction` prints on stdout
+  std::string report_json;  // the crp-verify-report (version 1), with a final newline
+  bool passed = false;      // no claim failed and none is unknown
+};
+
+// Throws crp::UsageError for bad settings (before any check) and
+// crp::InputError for unreadable formula files (before any check).
+CampaignResult run_campaign(const CampaignSpec& spec, const CampaignIO& io);
 
 }  // namespace crp::verify

@@ -1,0 +1,11 @@
+# crp_bench: the benchmark harnesses behind `crp bench` and `crp scene bench`
+# (docs/performance.md). They compose the generators, the solvers of the
+# registry, the reduction and the scene oracle; the command line only calls them.
+add_library(crp_bench STATIC
+  src/abstract_bench.cpp
+  src/gadget_bench.cpp
+  src/scene_bench.cpp
+  src/stats.cpp)
+target_include_directories(crp_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(crp_bench PUBLIC crp_common
+  PRIVATE crp_model crp_mpsat crp_sequencing crp_geometry crp_reduction)

@@ -1,0 +1,48 @@
+// Benchmarks of the solvers (docs/performance.md): `crp bench` on random
+// abstract instances and the reduction's gadget instances, `crp scene bench`
+// on generated geometric scenes (paper Section 6.1 settings). Benchmarks, not
+// tests: they measure wall-clock time. Each returns its markdown report and
+// writes one progress line per solver run to `log`; the command line prints.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace crp::bench {
+
+// `crp bench`: the exact solvers side by side on each random instance (the
+// first one also reports its table bytes per state), every other registered
+// solver for its gap to the proven optimum (paper Section 6's comparison of
+// the greedy methods against the optimum).
+struct AbstractSpec {
+  bool quick = false;             // n = 10, 20, at most 2 seeds and 5 s per run
+  int seeds = 5;
+  double time_limit = 60.0;       // per solver run, seconds
+  double max_gib = 8.0;           // memory cap of each solver's tables
+  std::vector<int> sizes;         // empty: 10 20 30 40 60 (quick: 10 20)
+  bool gadgets = false;           // also the reduction's gadget instances (paper Section 4)
+  std::vector<std::string> exact; // empty: every exact solver of the registry, in its order
+};
+// Throws crp::UsageError for bad settings, std::logic_error when two exact
+// solvers disagree on an optimum.
+std::string run_abstract(const AbstractSpec& spec, std::ostream& log);
+
+// `crp scene bench`: how far the exact solver goes on generated scenes, side
+// by side with a heuristic, each on its own freshly built oracle.
+struct SceneSpec {
+  std::vector<std::string> settings{"SRN", "SRO", "SAN", "CRN"};
+  std::vector<int> sizes{20, 40, 60, 80, 100};
+  int seeds = 3;
+  int exits = 1;
+  int probes = 20;               // random removed sets for the per-query oracle time
+  double time_limit = 60.0;
+  bool keep_going = false;       // run larger n even after every seed hit the limit
+  std::string exact = "astar", heuristic = "greedy";
+};
+std::string run_scene(const SceneSpec& spec, std::ostream& log);
+
+// The median of `v` (NaN when empty); the mean of two middle values.
+double median(std::vector<double> v);
+
+}  // namespace crp::bench

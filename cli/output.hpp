@@ -1,0 +1,32 @@
+// The one way the `crp` binary writes files (docs/formats.md, "Outputs are
+// atomic"): "-" means stdout; a regular file or a new path is written to a
+// temporary file in the same directory and renamed into place, so a failed
+// run leaves an existing file unchanged and no new one; anything else (a
+// device such as /dev/null, a pipe) is written in place. Every write and the
+// final flush and close are checked: a failure throws crp::InputError
+// ("PATH: cannot write output file (reason)"), which main.cpp maps to
+// kExitInput.
+#pragma once
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace crp::cli {
+
+// Writes `text` to `path` ("-" or "": stdout).
+void write_output(const std::string& path, const std::string& text);
+
+// Writes several files, all or none: every file is staged before the first
+// rename (a failure removes the staged ones). "-" is not allowed here.
+void write_outputs(const std::vector<std::pair<std::string, std::string>>& files);
+
+// For renderers that write a file path themselves (they choose the format by
+// the extension): `render(tmp)` writes a temporary path with the same
+// extension in the same directory, which is then renamed to `path`.
+void write_rendered(const std::string& path, const std::function<void(const std::string& tmp)>& render);
+
+// Flushes stdout and throws InputError if any write to it failed.
+void check_stdout();
+
+}  // namespace crp::cli

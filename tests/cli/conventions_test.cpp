@@ -1,0 +1,195 @@
+// Tests of the command line's conventions (README "Exit codes",
+// docs/formats.md "Outputs are atomic"; cli/output.hpp, cli/main.cpp):
+// `--version`, an unknown command named in one line, `-` for stdout, atomic
+// replacement of an existing file, unwritable paths and write errors (full
+// device) giving kExitInput with no file left behind, and the ordered
+// command table of `--help`. The binary runs as a process (CRP_BIN).
+#include <crp/error.hpp>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string tmp(const std::string& name) { return std::string(CRP_TEST_TMP) + "/conv_test_" + name; }
+// A directory of one test case's own (so no other case's files are seen).
+std::string own_dir(const std::string& name) {
+  const std::string d = tmp("dir_" + name);
+  fs::create_directories(d);
+  return d;
+}
+std::string data(const std::string& name) { return std::string(CRP_SOURCE_DIR) + "/instances/data/" + name; }
+std::string q(const std::string& path) { return "'" + path + "'"; }
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+// `crp ARGS`, stdout and stderr captured (files named by process id: ctest
+// runs the cases in parallel). `stdout_to` replaces the stdout capture.
+Run run_crp(const std::string& args, const std::string& stdout_to = "") {
+  const std::string id = std::to_string(::getpid());
+  const std::string o = tmp("stdout-" + id + ".txt"), e = tmp("stderr-" + id + ".txt");
+  const std::string cmd = q(CRP_BIN) + " " + args + " >" + q(stdout_to.empty() ? o : stdout_to) + " 2>" + q(e);
+  const int st = std::system(cmd.c_str());
+  Run r;
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.out = stdout_to.empty() ? slurp(o) : "";
+  r.err = slurp(e);
+  return r;
+}
+
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// Temporary files the output helper left in `dir` (there must be none).
+int leftovers(const std::string& dir) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += has(e.path().filename().string(), ".tmp-crp-");
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("crp --version prints the project version and exits 0") {
+  Run r = run_crp("--version");
+  CHECK(r.code == crp::kExitOk);
+  CHECK(r.out == "crp 0.3.0\n");
+  CHECK(r.err.empty());
+}
+
+TEST_CASE("an unknown command is named in one line and exits 2") {
+  Run r = run_crp("bogus");
+  CHECK(r.code == crp::kExitUsage);
+  CHECK(r.err == "crp: usage error: unknown command 'bogus' (see crp --help)\n");
+  CHECK(r.out.empty());
+  r = run_crp("scene bogus --seed 3");
+  CHECK(r.code == crp::kExitUsage);
+  CHECK(r.err == "crp: usage error: unknown command 'scene bogus' (see crp scene --help)\n");
+  r = run_crp("mpsat");  // a family without its verb: CLI11's own message, still usage
+  CHECK(r.code == crp::kExitUsage);
+}
+
+TEST_CASE("--help lists the commands in the table's order") {
+  Run r = run_crp("--help");
+  REQUIRE(r.code == crp::kExitOk);
+  std::size_t last = 0;
+  for (const char* cmd : {"  solve ", "  check ", "  solvers ", "  export ", "  scene ", "  render ", "  mpsat ",
+                          "  reduce ", "  verify ", "  bench "}) {
+    INFO(cmd);
+    const std::size_t at = r.out.find(cmd);
+    REQUIRE(at != std::string::npos);
+    CHECK(at > last);
+    last = at;
+  }
+}
+
+TEST_CASE("-o - writes the plan to stdout, byte-identical to the file") {
+  const std::string file = tmp("dash_plan.json");
+  Run f = run_crp("solve " + q(data("fig-example.json")) + " --solver dp -o " + q(file));
+  REQUIRE(f.code == crp::kExitOk);
+  Run r = run_crp("solve " + q(data("fig-example.json")) + " --solver dp -o -");
+  REQUIRE(r.code == crp::kExitOk);
+  CHECK(r.out == slurp(file));
+  CHECK(nlohmann::json::parse(r.out)["cost"] == 8.5);
+  CHECK_FALSE(fs::exists("-"));
+}
+
+TEST_CASE("an unwritable output path exits 3 and leaves no file") {
+  const std::string dir = own_dir("unwritable");
+  const std::string blocker = dir + "/not_a_dir";
+  write(blocker, "a regular file");
+  for (const std::string& out : {tmp("no-such-dir/plan.json"), blocker + "/plan.json"}) {
+    INFO(out);
+    Run r = run_crp("solve " + q(data("fig-example.json")) + " -o " + q(out));
+    CHECK(r.code == crp::kExitInput);
+    CHECK(has(r.err, "crp: input error: " + out + ": cannot write output file ("));
+    CHECK(r.out.empty());
+    CHECK_FALSE(fs::exists(out));
+  }
+  CHECK(slurp(blocker) == "a regular file");
+  // Both PDDL files or neither.
+  const std::string dom = dir + "/atomic_domain.pddl";
+  fs::remove(dom);
+  Run r = run_crp("export pddl " + q(data("fig-example.json")) + " " + q(dom) + " " + q(blocker + "/p.pddl"));
+  CHECK(r.code == crp::kExitInput);
+  CHECK_FALSE(fs::exists(dom));
+  CHECK(leftovers(dir) == 0);
+}
+
+TEST_CASE("an existing file is replaced by a rename, and kept when the run fails") {
+  const std::string dir = own_dir("replace");
+  const std::string out = dir + "/plan.json";
+  write(out, "OLD");
+  struct stat before {};
+  REQUIRE(::stat(out.c_str(), &before) == 0);
+  const std::string bad = dir + "/bad.json";
+  write(bad, "{\"format\": \"crp-abstract\"");
+  Run r = run_crp("solve " + q(bad) + " -o " + q(out));
+  CHECK(r.code == crp::kExitInput);
+  CHECK(slurp(out) == "OLD");
+  r = run_crp("solve " + q(data("fig-example.json")) + " --solver dp -o " + q(out));
+  REQUIRE(r.code == crp::kExitOk);
+  CHECK(nlohmann::json::parse(slurp(out))["cost"] == 8.5);
+  struct stat after {};
+  REQUIRE(::stat(out.c_str(), &after) == 0);
+  CHECK(after.st_ino != before.st_ino);  // a new file renamed into place, not rewritten
+  CHECK(leftovers(dir) == 0);
+  // Drawings (the renderer writes a temporary path) are replaced the same way.
+  const std::string svg = dir + "/emb.svg";
+  write(svg, "OLD");
+  r = run_crp("mpsat render " + q(data("fig4.cnf")) + " -o " + q(svg));
+  REQUIRE(r.code == crp::kExitOk);
+  CHECK(has(slurp(svg), "<svg"));
+  CHECK(leftovers(dir) == 0);
+}
+
+TEST_CASE("a write error (full device) exits 3, on a file option and on stdout") {
+  if (!fs::exists("/dev/full")) {
+    WARN("no /dev/full: skipped");
+    return;
+  }
+  Run r = run_crp("solve " + q(data("fig-example.json")) + " -o /dev/full");
+  CHECK(r.code == crp::kExitInput);
+  CHECK(has(r.err, "crp: input error: /dev/full: cannot write output file ("));
+  r = run_crp("solve " + q(data("fig-example.json")) + " -o -", "/dev/full");
+  CHECK(r.code == crp::kExitInput);
+  CHECK(has(r.err, "<stdout>: cannot write output"));
+  r = run_crp("solvers", "/dev/full");  // plain printing is checked at exit too
+  CHECK(r.code == crp::kExitInput);
+  CHECK(has(r.err, "<stdout>"));
+}
+
+TEST_CASE("the exit codes are the documented numbers") {
+  CHECK(crp::kExitOk == 0);
+  CHECK(crp::kExitInvalid == 1);
+  CHECK(crp::kExitUsage == 2);
+  CHECK(crp::kExitInput == 3);
+  CHECK(crp::kExitInternal == 4);
+  CHECK(crp::kExitSat == 10);
+  CHECK(crp::kExitUnsat == 20);
+  // 10 and 20 from the binary (SAT-competition convention of crp mpsat solve).
+  CHECK(run_crp("mpsat solve " + q(data("fig4.cnf"))).code == crp::kExitSat);
+  CHECK(run_crp("mpsat solve " + q(data("unsat_units.cnf"))).code == crp::kExitUnsat);
+}
