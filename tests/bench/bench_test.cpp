@@ -34,7 +34,7 @@ int cells(const std::string& line) {
 
 }  // namespace
 
-TEST_CASE("crp bench: the registry's exact solvers side by side, every row as wide as the header") {
+TEST_CASE("crp bench: the registry's exact solvers side by side and every row as wide as the header") {
   crp::bench::AbstractSpec spec;
   spec.sizes = {6};
   spec.seeds = 2;
@@ -59,7 +59,7 @@ TEST_CASE("crp bench: the registry's exact solvers side by side, every row as wi
   CHECK(has(log.str(), "n=6 exits=3 seed=6302 " + exact[1]));
 }
 
-TEST_CASE("crp bench: exact solvers from the caller; a heuristic is refused") {
+TEST_CASE("crp bench: exact solvers from the caller and a heuristic refused") {
   crp::bench::AbstractSpec spec;
   spec.sizes = {5};
   spec.seeds = 1;
@@ -84,7 +84,7 @@ TEST_CASE("crp bench: exact solvers from the caller; a heuristic is refused") {
   CHECK_THROWS_AS(crp::bench::run_abstract(spec, log), crp::UsageError);
 }
 
-TEST_CASE("crp scene bench: one row per (setting, n), bad settings refused before any run") {
+TEST_CASE("crp scene bench: one row per setting and n and bad settings refused before any run") {
   crp::bench::SceneSpec spec;
   spec.settings = {"SRN"};
   spec.sizes = {3};
@@ -108,7 +108,7 @@ TEST_CASE("crp scene bench: one row per (setting, n), bad settings refused befor
   CHECK(log.str().empty());
 }
 
-TEST_CASE("bench::median: middle value, mean of the two middle ones, NaN when empty") {
+TEST_CASE("bench::median: the middle value or the mean of the two middle ones and NaN when empty") {
   CHECK(crp::bench::median({3, 1, 2}) == 2);
   CHECK(crp::bench::median({4, 1, 2, 3}) == 2.5);
   CHECK(std::isnan(crp::bench::median({})));

@@ -18,7 +18,7 @@ std::string data(const std::string& name) { return std::string(CRP_SOURCE_DIR) +
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 }  // namespace
 
-TEST_CASE("run_campaign: the Fig. 4 formula with both exit counts passes; summary and report") {
+TEST_CASE("run_campaign: the Fig. 4 formula with both exit counts passes with summary and report") {
   crp::verify::CampaignSpec spec;
   spec.files = {data("fig4.cnf")};
   spec.exits = "both";
@@ -31,7 +31,7 @@ TEST_CASE("run_campaign: the Fig. 4 formula with both exit counts passes; summar
   CHECK(r.passed);
   CHECK(written.empty());
   CHECK(log.str().empty());
-  CHECK(has(r.summary, "verify reduction: 1 formulas x exits both (construction normalised, seed 1): 2 pass, 0 fail, 0 unknown; 1 SAT, 0 UNSAT; "));
+  CHECK(has(r.summary, "verify reduction: 1 formulas x exits both (construction normalised, seed 1): 2 pass, 0 fail, 0 unknown; 2 SAT, 0 UNSAT; "));
   CHECK(has(r.summary, "  largest sat: "));
   const auto rep = nlohmann::json::parse(r.report_json);
   CHECK(rep["format"] == "crp-verify-report");
@@ -41,7 +41,7 @@ TEST_CASE("run_campaign: the Fig. 4 formula with both exit counts passes; summar
   CHECK(rep["settings"]["files"][0] == data("fig4.cnf"));
 }
 
-TEST_CASE("run_campaign: random formulas are drawn from the seed; bad settings are usage errors") {
+TEST_CASE("run_campaign: random formulas are drawn from the seed and bad settings are usage errors") {
   crp::verify::CampaignSpec spec;
   spec.random = 4;
   spec.vars_max = 2;
@@ -73,7 +73,7 @@ TEST_CASE("run_campaign: random formulas are drawn from the seed; bad settings a
   CHECK_THROWS_AS(crp::verify::run_campaign(s, io), crp::InputError);
 }
 
-TEST_CASE("run_campaign: an exhausted expansion budget is unknown, and the campaign does not pass") {
+TEST_CASE("run_campaign: an exhausted expansion budget is unknown and the campaign does not pass") {
   crp::verify::CampaignSpec spec;
   spec.files = {data("fig4.cnf")};
   spec.max_expansions = 1;

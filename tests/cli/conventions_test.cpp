@@ -91,7 +91,7 @@ TEST_CASE("an unknown command is named in one line and exits 2") {
   CHECK(r.code == crp::kExitUsage);
 }
 
-TEST_CASE("--help lists the commands in the table's order") {
+TEST_CASE("crp --help lists the commands in the table's order") {
   Run r = run_crp("--help");
   REQUIRE(r.code == crp::kExitOk);
   std::size_t last = 0;
@@ -105,14 +105,17 @@ TEST_CASE("--help lists the commands in the table's order") {
   }
 }
 
-TEST_CASE("-o - writes the plan to stdout, byte-identical to the file") {
+TEST_CASE("crp solve -o - writes the plan to stdout as -o FILE writes it") {
   const std::string file = tmp("dash_plan.json");
   Run f = run_crp("solve " + q(data("fig-example.json")) + " --solver dp -o " + q(file));
   REQUIRE(f.code == crp::kExitOk);
   Run r = run_crp("solve " + q(data("fig-example.json")) + " --solver dp -o -");
   REQUIRE(r.code == crp::kExitOk);
-  CHECK(r.out == slurp(file));
-  CHECK(nlohmann::json::parse(r.out)["cost"] == 8.5);
+  auto a = nlohmann::json::parse(r.out), b = nlohmann::json::parse(slurp(file));
+  a.erase("time_s");  // the only field that differs between two runs
+  b.erase("time_s");
+  CHECK(a == b);
+  CHECK(a["cost"] == 8.5);
   CHECK_FALSE(fs::exists("-"));
 }
 
@@ -138,7 +141,7 @@ TEST_CASE("an unwritable output path exits 3 and leaves no file") {
   CHECK(leftovers(dir) == 0);
 }
 
-TEST_CASE("an existing file is replaced by a rename, and kept when the run fails") {
+TEST_CASE("an existing file is replaced by a rename and kept when the run fails") {
   const std::string dir = own_dir("replace");
   const std::string out = dir + "/plan.json";
   write(out, "OLD");
@@ -165,7 +168,7 @@ TEST_CASE("an existing file is replaced by a rename, and kept when the run fails
   CHECK(leftovers(dir) == 0);
 }
 
-TEST_CASE("a write error (full device) exits 3, on a file option and on stdout") {
+TEST_CASE("a write error (full device) exits 3 on a file option and on stdout") {
   if (!fs::exists("/dev/full")) {
     WARN("no /dev/full: skipped");
     return;
