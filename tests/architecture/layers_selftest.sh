@@ -6,7 +6,7 @@
 set -uo pipefail
 PY=$1; SRC=$2; WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK" || exit 2
-for d in common instances sequencing geometry reduction verify cli scripts; do
+for d in common instances sequencing geometry reduction verify bench cli scripts; do
   cp -r "$SRC/$d" "$WORK/$d"
 done
 "$PY" "$WORK/scripts/check_layers.py" "$WORK" > "$WORK/clean.txt" || {
