@@ -12,7 +12,6 @@
 #include <crp/sat.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <iterator>
 #include <map>
