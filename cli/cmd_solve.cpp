@@ -106,7 +106,8 @@ int run_solve(const SolveArgs& a, CLI::App* sub, bool scene_only) {
   write_output(a.out, plan.dump(2) + "\n");
   std::cerr << (scene_only ? "crp scene solve" : "crp solve") << ": solver=" << choice.info->name
             << " seed=" << plan.value("seed", opt.seed) << " status=" << status_name(r.status);
-  if (plan.contains("cost")) std::cerr << " cost=" << shortest(r.cost);
+  // `crp scene solve` has always printed the cost with 6 significant digits.
+  if (plan.contains("cost")) std::cerr << " cost=" << (scene_only ? fmt::general(r.cost) : shortest(r.cost));
   std::cerr << " expanded=" << r.expanded << " time_s=" << fmt::general(r.time_s);
   if (scene_only) std::cerr << " oracle_build_s=" << fmt::general(build_s);
   if (!r.stop_reason.empty()) std::cerr << " stop=" << r.stop_reason;
