@@ -178,9 +178,7 @@ void add_mpsat_enum(CLI::App* mp, int* exit_code) {
     c->callback([o, exit_code] {
       const auto all = mpsat::enumerate(o->max_vars, o->max_clauses);
       if (!o->dir.empty()) {
-        std::error_code ec;
-        std::filesystem::create_directories(o->dir, ec);
-        if (ec) throw InputError(o->dir + ": cannot create directory (" + ec.message() + ")");
+        make_directories(o->dir);
       }
       std::map<std::pair<int, std::size_t>, std::pair<long, long>> table;  // (vars, clauses) -> (sat, unsat)
       long index = 0;

@@ -88,7 +88,7 @@ int run_render(const std::string& file, const std::string& plan_file, const std:
   if (!out.empty()) write_rendered(out, [&](const std::string& tmp) { geo::render(s, pp, tmp, -1, pixels); });
   if (!frames.empty()) {
     if (!pp || !plan.contains("steps")) throw UsageError("--frames needs a plan with steps");
-    std::filesystem::create_directories(frames);
+    make_directories(frames);
     const int n = static_cast<int>(plan["steps"].size());
     for (int i = 0; i <= n; ++i) {
       char name[32];

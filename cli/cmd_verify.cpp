@@ -31,7 +31,7 @@ int run_verify(const VerifyArgs& a) {
   io.log = &std::cerr;
   io.progress = !a.no_progress && isatty(2);
   io.write_file = [](const std::string& path, const std::string& text) {
-    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    make_directories(std::filesystem::path(path).parent_path().string());
     write_output(path, text);
   };
   const verify::CampaignResult r = verify::run_campaign(a, io);

@@ -63,6 +63,13 @@ void commit(const std::string& tmp, const std::string& path) {
 
 }  // namespace
 
+void make_directories(const std::string& dir) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create directory (" + ec.message() + ")");
+}
+
 void check_stdout() {
   std::cout.flush();
   if (!std::cout) throw InputError("<stdout>: cannot write output (write error)");

@@ -26,6 +26,9 @@ void write_outputs(const std::vector<std::pair<std::string, std::string>>& files
 // extension in the same directory, which is then renamed to `path`.
 void write_rendered(const std::string& path, const std::function<void(const std::string& tmp)>& render);
 
+// Creates `dir` and its parents; InputError "DIR: cannot create directory (reason)".
+void make_directories(const std::string& dir);
+
 // Flushes stdout and throws InputError if any write to it failed.
 void check_stdout();
 

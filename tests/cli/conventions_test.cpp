@@ -132,6 +132,10 @@ TEST_CASE("an unwritable output path exits 3 and leaves no file") {
     CHECK_FALSE(fs::exists(out));
   }
   CHECK(slurp(blocker) == "a regular file");
+  // A directory option over a regular file: an input error too, not an internal one.
+  Run e = run_crp("mpsat enum --max-vars 1 --max-clauses 1 -o " + q(blocker + "/sub"));
+  CHECK(e.code == crp::kExitInput);
+  CHECK(has(e.err, "cannot create directory"));
   // Both PDDL files or neither.
   const std::string dom = dir + "/atomic_domain.pddl";
   fs::remove(dom);
