@@ -65,6 +65,7 @@ TEST_CASE("crp bench: exact solvers from the caller and a heuristic refused") {
   spec.seeds = 1;
   spec.exact = {"astar"};
   spec.gadgets = true;
+  spec.quick = true;  // at most 5 s per run on the larger gadget instances (no assertion on them)
   std::ostringstream log;
   const std::string md = crp::bench::run_abstract(spec, log);
   CHECK(has(md, "| n | exits | astar solved |"));
