@@ -173,11 +173,20 @@ int run_check(const CheckArgs& a, CLI::App* sub) {
 
 int run_solvers() {
   for (const auto& s : solver_registry()) {
-    std::cout << s.name << "  (" << (s.exact ? "exact" : "heuristic, not exact") << ")  " << s.summary << "\n";
+    std::cout << s.name << "  (" << (s.exact ? "exact" : "heuristic, not exact") << (s.scenes_only ? ", scenes only" : "")
+              << ")  " << s.summary << "\n";
     if (s.params.empty()) std::cout << "    no parameters\n";
-    for (const auto& p : s.params)
+    for (const auto& p : s.params) {
+      if (!p.choices.empty()) {
+        std::string names;
+        for (const auto& c : p.choices) names += (names.empty() ? "" : "|") + c;
+        std::cout << "    " << p.name << "  choice  default " << p.choices.at(static_cast<std::size_t>(p.def))
+                  << "  one of " << names << "  " << p.help << "\n";
+        continue;
+      }
       std::cout << "    " << p.name << "  " << (p.integer ? "integer" : "real") << "  default " << shortest(p.def)
                 << "  range [" << shortest(p.lo) << ", " << shortest(p.hi) << "]  " << p.help << "\n";
+    }
   }
   std::cout << "usage: crp solve FILE --solver NAME[:key=value,...]\n";
   return kExitOk;

@@ -15,7 +15,8 @@ add_library(crp_sequencing STATIC
   src/plan.cpp
   src/problem.cpp
   src/registry.cpp
-  src/rollout.cpp)
+  src/rollout.cpp
+  src/voronoi.cpp)
 target_include_directories(crp_sequencing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(crp_sequencing PUBLIC crp_model)

@@ -42,7 +42,7 @@ Plan plan_from(const AbstractSpec& a) {
   p.ro.limits.max_states = UINT64_MAX;
   p.exact = exact_solvers(a.exact);
   for (const auto& s : solver_registry())
-    if (std::find(p.exact.begin(), p.exact.end(), &s) == p.exact.end()) p.others.push_back(&s);
+    if (!s.scenes_only && std::find(p.exact.begin(), p.exact.end(), &s) == p.exact.end()) p.others.push_back(&s);
   for (const auto* s : p.exact) p.width = std::max(p.width, s->name.size());
   return p;
 }

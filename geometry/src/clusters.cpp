@@ -396,6 +396,7 @@ void ClusteredProblem::available(const ObjectSet& removed, std::vector<Move>& ou
 const std::vector<OptionBound>& ClusteredProblem::bounds(int object) const { return inner_.bounds(object); }
 std::string ClusteredProblem::object_name(int k) const { return inner_.object_name(k); }
 std::string ClusteredProblem::exit_name(int e) const { return inner_.exit_name(e); }
+std::vector<int> ClusteredProblem::exit_regions() const { return inner_.exit_regions(); }
 
 const IndependentGroups& ClusteredProblem::groups() const {
   std::call_once(once_, [this] { groups_ = independent_groups(inner_, max_group_, max_states_); });

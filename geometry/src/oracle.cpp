@@ -13,6 +13,7 @@
 
 #include <crp/geometry.hpp>
 
+#include <cmath>
 #include <mutex>
 
 namespace crp::geo {
@@ -31,6 +32,8 @@ struct SceneProblem::Impl {
   mutable RelevanceScratch scratch;    // guarded by cache_mutex; dropped once every object has its set
   mutable std::uint64_t computed = 0;  // uncached available() answers so far
   mutable int relevant_left = 0;       // objects whose relevant set is still unknown
+  mutable std::once_flag regions_once;
+  mutable std::vector<int> regions;    // written once, under regions_once
 
   Impl(const Scene& s, OracleOptions o) : p(build_pipeline(s)), opt(o), memo(p.n), relevant_left(p.n) {}
 
@@ -136,6 +139,29 @@ void SceneProblem::available(const ObjectSet& removed, std::vector<Move>& out) c
 
 StepDetail SceneProblem::detail(const ObjectSet& removed, int k, int option) const {
   return realise(impl_->p, removed, k, option, impl_->counters);
+}
+
+std::vector<int> SceneProblem::exit_regions() const {
+  std::call_once(impl_->regions_once, [this] {
+    const Scene& s = scene();
+    ObjectSet all(num_objects());
+    for (int k = 0; k < num_objects(); ++k) all.add(k);
+    impl_->regions.assign(num_objects(), 0);
+    for (int k = 0; k < num_objects(); ++k) {
+      Point c{0, 0};
+      for (const Point& v : s.objects[k].shape) c = {c.x + v.x, c.y + v.y};
+      const double nv = static_cast<double>(s.objects[k].shape.size());
+      c = {c.x / nv, c.y / nv};
+      double best = kInf;
+      for (int e = 0; e < num_exits(); ++e) {
+        const Point m = s.exits[e].mid();
+        double d = distance(all, m, c);
+        if (!std::isfinite(d)) d = std::hypot(c.x - m.x, c.y - m.y);
+        if (d < best) best = d, impl_->regions[k] = e;
+      }
+    }
+  });
+  return impl_->regions;
 }
 
 double SceneProblem::distance(const ObjectSet& removed, Point from, Point to, std::vector<Point>* path) const {

@@ -9,6 +9,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace crp::kit {
 
@@ -72,6 +74,20 @@ inline ParamTable<MctsConfig> mcts_params() {
       param(&C::epsilon, "epsilon", 0.0, 1.0,
             "rollout: chance of a uniformly random move instead of the least-excess one"),
   };
+}
+
+// voronoi (paper Section 5.4): the inner single-exit method, by name.
+struct VoronoiConfig {
+  int inner = 0;  // index into voronoi_inner_names()
+};
+inline const std::vector<std::string>& voronoi_inner_names() {
+  static const std::vector<std::string> names{"greedy", "lookahead", "astar"};
+  return names;
+}
+inline ParamTable<VoronoiConfig> voronoi_params() {
+  using C = VoronoiConfig;
+  return {choice(&C::inner, "inner", voronoi_inner_names(),
+                 "single-exit method run in each exit's region (registry defaults)")};
 }
 
 }  // namespace crp::kit

@@ -44,6 +44,16 @@ Param<C> param(T C::*field, std::string name, double lo, double hi, std::string 
   return p;
 }
 
+// Declares integral member `field` of C as a named choice among `names`
+// (stored as the index of the name; the default is C{}'s index).
+template <class C, class T>
+Param<C> choice(T C::*field, std::string name, std::vector<std::string> names, std::string help) {
+  static_assert(std::is_integral_v<T> && !std::is_same_v<T, bool>, "a choice is stored as an index");
+  Param<C> p = param(field, std::move(name), 0, static_cast<double>(names.size()) - 1, std::move(help));
+  p.spec.choices = std::move(names);
+  return p;
+}
+
 template <class C>
 std::vector<ParamSpec> param_specs(const ParamTable<C>& table) {
   std::vector<ParamSpec> out;

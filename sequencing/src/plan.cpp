@@ -14,11 +14,12 @@ nlohmann::json plan_to_json(const Problem& p, std::string_view instance_name, co
   rec.instance = std::string(instance_name);
   rec.solver = choice.info ? choice.info->name : "";
   for (const auto& [k, v] : choice.params) {
-    bool integer = false;
+    const ParamSpec* spec = nullptr;
     if (choice.info)
       for (const auto& s : choice.info->params)
-        if (s.name == k) integer = s.integer;
-    if (integer) rec.params[k] = static_cast<long long>(std::llround(v));
+        if (s.name == k) spec = &s;
+    if (spec && !spec->choices.empty()) rec.params[k] = spec->choices.at(static_cast<std::size_t>(std::llround(v)));
+    else if (spec && spec->integer) rec.params[k] = static_cast<long long>(std::llround(v));
     else rec.params[k] = v;
   }
   rec.seed = opt.seed;
@@ -34,6 +35,7 @@ nlohmann::json plan_to_json(const Problem& p, std::string_view instance_name, co
   rec.stored = r.stored;
   rec.peak_bytes = r.peak_bytes;
   rec.stop_reason = r.stop_reason;
+  rec.deferred = r.deferred;
   for (const auto& s : r.steps)
     rec.steps.push_back({p.object_name(s.object), s.option, p.exit_name(s.enter), p.exit_name(s.leave), s.cost});
   return plan_record_to_json(rec);

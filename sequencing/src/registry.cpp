@@ -4,6 +4,7 @@
 // and the typed config the solver receives.
 #include "solvers.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -20,6 +21,7 @@ const std::vector<SolverInfo>& solver_registry() {
     v.push_back(lookahead_solver());
     v.push_back(beam_solver());
     v.push_back(mcts_solver());
+    v.push_back(voronoi_solver());
     return v;
   }();
   return all;
@@ -70,6 +72,16 @@ SolverChoice parse_solver_spec(std::string_view spec) {
       for (const auto& p : choice.info->params) keys += (keys.empty() ? "" : ", ") + p.name;
       throw UsageError("solver '" + name + "' has no parameter '" + key + "'" +
                        (keys.empty() ? std::string(" (it takes none)") : " (parameters: " + keys + ")"));
+    }
+    if (!ps->choices.empty()) {  // a named choice: the value is the name's index
+      const auto it = std::find(ps->choices.begin(), ps->choices.end(), val);
+      if (it == ps->choices.end()) {
+        std::string names;
+        for (const auto& c : ps->choices) names += (names.empty() ? "" : "|") + c;
+        throw UsageError("parameter " + name + ":" + key + " must be one of " + names + ", got '" + val + "'");
+      }
+      choice.params[key] = static_cast<double>(it - ps->choices.begin());
+      continue;
     }
     char* end = nullptr;
     double x = std::strtod(val.c_str(), &end);

@@ -12,4 +12,5 @@ SolverInfo greedy_solver();     // greedy.cpp    Section 5.2
 SolverInfo lookahead_solver();  // lookahead.cpp Section 5.2, multi-step
 SolverInfo beam_solver();       // beam.cpp
 SolverInfo mcts_solver();       // mcts.cpp      Section 5.2, MCTS
+SolverInfo voronoi_solver();    // voronoi.cpp   Section 5.4, multiple exits
 }  // namespace crp

@@ -42,7 +42,8 @@ TEST_CASE("crp bench: the registry's exact solvers side by side and every row as
   std::ostringstream log;
   const std::string md = crp::bench::run_abstract(spec, log);
   std::vector<std::string> exact, others;
-  for (const auto& s : crp::solver_registry()) (s.exact ? exact : others).push_back(s.name);
+  for (const auto& s : crp::solver_registry())
+    if (!s.scenes_only) (s.exact ? exact : others).push_back(s.name);
   REQUIRE(exact.size() >= 2);
   CHECK(has(md, "| n | exits | " + exact[0] + " solved |"));
   CHECK(has(md, exact[0] + " bytes/state"));

@@ -70,16 +70,20 @@ TEST_CASE("crp solvers lists every registered solver with its parameters") {
   REQUIRE(r.code == 0);
   for (const auto& s : crp::solver_registry()) {
     INFO(s.name);
-    CHECK(has(r.out, s.name + "  (" + (s.exact ? "exact)" : "heuristic, not exact)")));
-    for (const auto& p : s.params) CHECK(has(r.out, "    " + p.name + "  " + (p.integer ? "integer" : "real")));
+    CHECK(has(r.out, s.name + "  (" + (s.exact ? "exact" : "heuristic, not exact") +
+                         (s.scenes_only ? ", scenes only)" : ")")));
+    for (const auto& p : s.params)
+      CHECK(has(r.out, "    " + p.name + "  " + (!p.choices.empty() ? "choice" : p.integer ? "integer" : "real")));
   }
   CHECK(has(r.out, "lookahead"));
   CHECK(has(r.out, "k  integer  default 3"));
+  CHECK(has(r.out, "inner  choice  default greedy  one of greedy|lookahead|astar"));
 }
 
 TEST_CASE("crp solve writes a plan that crp check accepts, for every solver") {
   for (const auto& s : crp::solver_registry()) {
     INFO(s.name);
+    if (s.scenes_only) continue;  // refused on abstract instances: tested in tests/geometry
     const std::string out = tmp("plan_" + s.name + ".json");
     std::remove(out.c_str());
     Run r = run_crp("solve " + q(data("three-exits.json")) + " --solver " + s.name + " --seed 7 -o " + q(out));

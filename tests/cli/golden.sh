@@ -7,7 +7,7 @@
 #   golden.sh CRP SOURCE_DIR WORK_DIR           compare (exit 1 on a difference)
 #   golden.sh CRP SOURCE_DIR WORK_DIR --update  rewrite tests/cli/golden.txt
 set -uo pipefail
-CRP=$1
+CRP=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")  # absolute: the script works in WORK
 SRC=$2
 WORK=$3
 MODE=${4:-compare}

@@ -106,3 +106,23 @@ TEST_CASE("crp render (top-level alias) draws a shipped scene and its plan; crp 
   CHECK(run("scene bench --settings SRN XYZ --sizes 5 --seeds 1 -o " + md) == 2);  // rejected before any run
   CHECK_FALSE(std::filesystem::exists(md));
 }
+
+TEST_CASE("voronoi plans of a 3-exit SRN scene pass the replay checker; abstract instances are refused", "[cli]") {
+  const std::string scene = tmp("srn10-3exits.json"), plan = tmp("srn10-3exits.voronoi.json");
+  REQUIRE(run("scene gen --setting SRN --objects 10 --exits 3 --seed 5 -o " + scene) == 0);
+  for (const char* inner : {"greedy", "astar"}) {
+    INFO(inner);
+    std::filesystem::remove(plan);
+    REQUIRE(run("solve " + scene + " --solver voronoi:inner=" + inner + " -o " + plan) == 0);
+    const auto p = load(plan);
+    CHECK(p["status"] == "feasible");
+    CHECK(p["deferred"].get<int>() >= 0);
+    CHECK(p["params"]["inner"] == inner);
+    CHECK(run("check " + scene + " " + plan) == 0);
+  }
+  const std::string out = tmp("abstract.voronoi.json");
+  std::filesystem::remove(out);
+  CHECK(run("solve " + std::string(CRP_SOURCE_DIR) + "/instances/data/fig-example.json --solver voronoi -o " + out) ==
+        2);
+  CHECK_FALSE(std::filesystem::exists(out));
+}

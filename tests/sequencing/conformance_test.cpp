@@ -50,7 +50,8 @@ TEST_CASE("every solver agrees with the brute-force reference on 1200 random ins
   for (std::uint64_t seed = 1; seed <= kInstances; ++seed) {
     const crp::RandomSpec spec = spec_for(seed);
     const crp::Instance inst = crp::random_instance(spec);
-    const crp::AbstractProblem prob(inst);
+    const crp::AbstractProblem abstract(inst);
+    const crp_test::WithRegions with_regions(abstract);
     const auto ref = crp::test::brute_force(inst);
     if (!ref.feasible) ++infeasible;
     if (spec.exits > 1) ++multi_exit;
@@ -58,6 +59,7 @@ TEST_CASE("every solver agrees with the brute-force reference on 1200 random ins
     opt.seed = seed;
     for (const auto& info : crp::solver_registry()) {
       INFO(describe(spec) << " solver=" << info.name);
+      const crp::Problem& prob = info.scenes_only ? static_cast<const crp::Problem&>(with_regions) : abstract;
       crp::SolverChoice choice = crp::parse_solver_spec(info.name);
       const crp::Result r = crp::solve(prob, choice, opt);
       if (!ref.feasible) {

@@ -100,6 +100,14 @@ TEST_CASE("solver specs are parsed and range-checked from the registry table") {
       CHECK(c.params.at(ps.name) == ps.def);
       CHECK(ps.lo <= ps.def);
       CHECK(ps.def <= ps.hi);
+      if (!ps.choices.empty()) {  // a named choice: every name, and nothing else
+        CHECK(ps.hi == static_cast<double>(ps.choices.size()) - 1);
+        for (std::size_t i = 0; i < ps.choices.size(); ++i)
+          CHECK(parse_solver_spec(s.name + ":" + ps.name + "=" + ps.choices[i]).params.at(ps.name) == i);
+        CHECK_THROWS_AS(parse_solver_spec(s.name + ":" + ps.name + "=0"), UsageError);
+        CHECK_THROWS_AS(parse_solver_spec(s.name + ":" + ps.name + "=nosuchname"), UsageError);
+        continue;
+      }
       // one above the range is rejected, the bounds themselves are accepted
       CHECK_THROWS_AS(parse_solver_spec(s.name + ":" + ps.name + "=" + std::to_string(ps.hi + 1)), UsageError);
       CHECK_NOTHROW(parse_solver_spec(s.name + ":" + ps.name + "=" + std::to_string(ps.lo)));

@@ -34,7 +34,9 @@ Instance kit_instance() {
 Result solve_with(const Problem& p, const std::string& spec, const Limits& lim) {
   RunOptions opt;
   opt.limits = lim;
-  return solve(p, parse_solver_spec(spec), opt);
+  const SolverChoice c = parse_solver_spec(spec);
+  if (c.info->scenes_only) return solve(crp_test::WithRegions(p), c, opt);  // voronoi needs exit regions
+  return solve(p, c, opt);
 }
 
 // A stopped run is sane: a complete plan of the stated cost that is never

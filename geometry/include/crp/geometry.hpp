@@ -192,6 +192,12 @@ class SceneProblem final : public Problem {
   std::vector<std::vector<int>> interactions() const override;
   std::string object_name(int k) const override;     // immutable data: thread-safe
   std::string exit_name(int e) const override;       // immutable data: thread-safe
+  // Voronoi regions (paper Section 5.4, docs/heuristics.md#voronoi): per
+  // object, the exit with the shortest geodesic distance from its midpoint to
+  // the object's centroid among the static obstacles only (every object
+  // removed), for the robot's disc; Euclidean when the disc cannot reach the
+  // centroid. Ties go to the lower exit index. Computed on first use; thread-safe.
+  std::vector<int> exit_regions() const override;
 
   const Scene& scene() const;                        // immutable data: thread-safe
   // Every grasp sampled for object k (before any clearance check). Thread-safe.
@@ -253,6 +259,7 @@ class ClusteredProblem final : public Problem {
   std::vector<std::vector<int>> interactions() const override;
   std::string object_name(int k) const override;
   std::string exit_name(int e) const override;
+  std::vector<int> exit_regions() const override;
   const SceneProblem& inner() const { return inner_; }
   // The groups behind interactions() (computed on first use).
   const IndependentGroups& groups() const;

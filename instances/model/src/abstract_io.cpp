@@ -321,6 +321,7 @@ json plan_record_to_json(const PlanRecord& r) {
   plan["stored"] = r.stored;
   plan["peak_bytes"] = r.peak_bytes;
   if (!r.stop_reason.empty()) plan["stop_reason"] = r.stop_reason;
+  if (r.deferred >= 0) plan["deferred"] = r.deferred;
   if (has_plan) {
     json steps = json::array();
     for (const auto& s : r.steps)

@@ -53,6 +53,10 @@ class Problem {
   // depend on whether the other is gone. Returns, for each object, the
   // objects it interacts with (symmetric closure is taken by the solvers).
   virtual std::vector<std::vector<int>> interactions() const = 0;
+  // For multi-exit methods (paper Section 5.4): per object, the exit whose
+  // region holds it, or empty when the oracle knows no positions (abstract
+  // instances). The scene oracle uses geodesic distances (docs/heuristics.md).
+  virtual std::vector<int> exit_regions() const { return {}; }
   // Human-readable names for messages and plans.
   virtual std::string object_name(int k) const = 0;
   virtual std::string exit_name(int e) const = 0;

@@ -28,6 +28,7 @@ struct Result {
   std::uint64_t peak_bytes = 0;  // solver's own data structures at the peak
   double time_s = 0.0;
   std::string stop_reason;     // "", "time-limit", "state-limit", "memory-limit", ...
+  int deferred = -1;           // voronoi: objects left to the final all-exit pass; -1 for other solvers
 };
 
 struct ParamSpec {
@@ -37,6 +38,10 @@ struct ParamSpec {
   double lo = 0.0;
   double hi = 0.0;
   std::string help;
+  // Non-empty: a named choice. `--solver name:key=NAME` takes one of these
+  // names, the value is its index (integer, lo 0, hi size-1), and plans
+  // record the name.
+  std::vector<std::string> choices = {};
 };
 
 using ParamValues = std::map<std::string, double>;  // every declared param, defaults filled in
@@ -58,6 +63,9 @@ struct SolverInfo {
   bool exact = false;
   std::string summary;
   std::vector<ParamSpec> params;
+  // True for methods that need positions (Problem::exit_regions(): scenes);
+  // on an abstract instance they refuse with a UsageError.
+  bool scenes_only = false;
   std::function<Result(const Problem&, const ParamValues&, const RunOptions&)> run;
 };
 

@@ -142,6 +142,7 @@ struct PlanRecord {
   double time_s = 0.0;
   std::uint64_t expanded = 0, stored = 0, peak_bytes = 0;
   std::string stop_reason;           // written only when non-empty
+  int deferred = -1;                 // voronoi's entangled objects; written only when >= 0
   std::vector<NamedStep> steps;      // written only with a plan
 };
 nlohmann::json plan_record_to_json(const PlanRecord& plan);
