@@ -71,6 +71,10 @@ crp_test(test_bench bench SOURCES bench/bench_test.cpp LIBS crp_bench crp_sequen
 # transcript (tests/cli/golden.sh; timings blanked).
 add_test(NAME cli/golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden.sh
   $<TARGET_FILE:crp> ${CMAKE_SOURCE_DIR} ${CRP_TEST_TMP}/golden)
+# No production function over 120 lines (docs/architecture.md, "Enforcement").
+add_test(NAME architecture/function-length COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/function_lengths.py
+  --limit 120 ${CMAKE_SOURCE_DIR}/bench ${CMAKE_SOURCE_DIR}/cli ${CMAKE_SOURCE_DIR}/common ${CMAKE_SOURCE_DIR}/geometry
+  ${CMAKE_SOURCE_DIR}/instances ${CMAKE_SOURCE_DIR}/reduction ${CMAKE_SOURCE_DIR}/sequencing ${CMAKE_SOURCE_DIR}/verify)
 # The include rules of docs/architecture.md, and the checker's own self-test
 # (a deliberately wrong include must be caught).
 add_test(NAME architecture/layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py
