@@ -14,12 +14,6 @@ using namespace pl;
 
 namespace {
 
-bool all_removed(const std::vector<int>& b, const ObjectSet& R) {
-  for (int x : b)
-    if (!R.has(x)) return false;
-  return true;
-}
-
 // The path of the shortest-path tree `pred` from node v back to node root.
 std::vector<Point> chain(const Pipeline& p, const std::vector<std::size_t>& pred, std::size_t v, std::size_t root) {
   std::vector<Point> pts{p.vg.nodes[v].p};

@@ -13,12 +13,6 @@ using namespace pl;
 
 namespace {
 
-bool all_removed(const std::vector<int>& b, const ObjectSet& R) {
-  for (int x : b)
-    if (!R.has(x)) return false;
-  return true;
-}
-
 // Can a shortest path pass vertex u towards q? Only if q lies outside the
 // obstacle's wedge at u (the path wraps around u, it does not cut into it).
 bool tangent_ok(const Node& u, Point q) {

@@ -17,6 +17,14 @@
 
 namespace crp::geo::detail {
 
+// Whether every object of a blocker list is removed in R (a node, an edge or
+// a base pose is usable in state R exactly then).
+inline bool all_removed(const std::vector<int>& blockers, const ObjectSet& R) {
+  for (int x : blockers)
+    if (!R.has(x)) return false;
+  return true;
+}
+
 enum NodeKind { kExit, kVertex, kBase };
 
 struct Node {
