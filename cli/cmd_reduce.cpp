@@ -31,6 +31,8 @@ struct ReduceArgs {
   std::string svg_out, png_out;
   std::string plan_for, plan_out;
   std::string decode_plan;
+  std::string scene_out;       // --scene: the gadgets in geometry (crp-scene v1)
+  double robot_radius = 30.0;  // --robot-radius: scales the scene's layout
 };
 
 void write_text(const std::string& path, const std::string& text) {
@@ -126,10 +128,22 @@ int run_reduce(const ReduceArgs& a) {
   if (!a.plan_for.empty()) plan = reduction::forward_plan(r, parse_assignment(a.plan_for, f));
   std::vector<Step> decoded_plan;
   if (!a.decode_plan.empty()) decoded_plan = read_plan_steps(a.decode_plan, r);
+  if (a.abstract_out.empty() && a.scene_out.empty()) throw UsageError("reduce: give --abstract OUT.json, --scene OUT.json or both");
+  reduction::SceneBuild sb;
+  if (!a.scene_out.empty()) {
+    reduction::SceneParams sp;
+    sp.exits = a.exits;
+    sp.robot_radius = a.robot_radius;
+    sb = reduction::build_scene(r, sp);
+  }
   // Everything was computed; now write.
   Instance inst = r.instance;
   inst.name = a.file.substr(a.file.find_last_of('/') == std::string::npos ? 0 : a.file.find_last_of('/') + 1);
-  write_text(a.abstract_out, instance_to_json(inst).dump(1) + "\n");
+  if (!a.abstract_out.empty()) write_text(a.abstract_out, instance_to_json(inst).dump(1) + "\n");
+  if (!a.scene_out.empty()) {
+    sb.scene["name"] = inst.name;
+    write_text(a.scene_out, sb.scene.dump(1) + "\n");
+  }
   if (!a.svg_out.empty()) reduction::render(r, a.svg_out);
   if (!a.png_out.empty()) reduction::render(r, a.png_out);
   for (const auto& w : r.warnings) std::cerr << "crp reduce: warning: " << w << "\n";
@@ -140,7 +154,11 @@ int run_reduce(const ReduceArgs& a) {
   for (const auto& e : r.instance.meta["eliminated"])
     std::cout << "eliminated x" << e["var"].get<int>() << " (" << e["why"].get<std::string>() << ", set "
               << (e["value"].get<bool>() ? "true" : "false") << ")\n";
-  std::cout << "wrote " << a.abstract_out << "\n";
+  if (!a.abstract_out.empty()) std::cout << "wrote " << a.abstract_out << "\n";
+  if (!a.scene_out.empty())
+    std::cout << "scene: w1=" << sb.w1 << " w2=" << sb.w2 << " reach=" << sb.reach << " bound=" << sb.bound
+              << " T_geo=" << sb.threshold << " (small terms " << sb.small_bound << ") unsat_gap=" << sb.unsat_gap
+              << "\nwrote " << a.scene_out << "\n";
   if (!a.plan_for.empty()) {
     std::string text = reduction::plan_json_text(r, plan, "reduction-forward");
     {
@@ -179,7 +197,9 @@ const Registrar reg([](CLI::App& root, int* exit_code) {
   c->add_option("--construction", a->construction, "normalised (default: pure-literal elimination) or paper (raw reading)");
   c->add_option("--gray", a->gray, "gray objects wait for the 'lowest' clause of their side (default) or 'all'");
   c->add_flag("--no-extras", a->no_extras, "omit the post-cap options the geometry allows beyond the reading");
-  c->add_option("--abstract", a->abstract_out, "output crp-abstract instance (JSON)")->required();
+  c->add_option("--abstract", a->abstract_out, "output crp-abstract instance (JSON)");
+  c->add_option("--scene", a->scene_out, "output the gadgets as a crp-scene v1, to scale (docs/reduction.md)");
+  c->add_option("--robot-radius", a->robot_radius, "robot radius of the scene (default 30); the layout scales with it");
   c->add_option("--svg", a->svg_out, "draw the gadget layout (after Fig. 6) as SVG");
   c->add_option("--png", a->png_out, "draw the gadget layout as PNG");
   c->add_option("--plan-for", a->plan_for, "assignment '1 -2 3 ...' or 'sat': write Lemma 1's plan for it");

@@ -8,6 +8,7 @@
 #include <crp/error.hpp>
 #include <crp/mpsat.hpp>
 #include <crp/verify.hpp>
+#include <crp/verify_geometric.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -48,6 +49,8 @@ struct VerifyArgs {
   int models = 64;
   std::uint64_t max_states = 5'000'000;
   std::uint64_t max_expansions = 0;
+  bool geometric = false;        // --geometric: the gadgets as a scene (docs/reduction.md)
+  unsigned rrt_iterations = 0;  // --geometric: 0 = replay without RRT* re-planning
 };
 
 struct Item {
@@ -114,6 +117,23 @@ int run_verify(const VerifyArgs& a) {
   }
   if (items.empty()) throw UsageError("verify reduction: no formulas (give FILES, --random N or --exhaustive)");
 
+  if (a.geometric) {
+    verify::GeoOptions g;
+    g.params = base.params;
+    g.solver = a.solver;
+    g.forward_max_models = a.models == 64 ? 4 : a.models;
+    g.seed = a.seed;
+    g.replay.seed = static_cast<std::uint32_t>(a.seed);
+    g.replay.replan = a.rrt_iterations > 0;
+    if (a.rrt_iterations > 0) g.replay.rrt_iterations = a.rrt_iterations;
+    g.limits = base.limits;
+    std::vector<verify::GeoItem> gi;
+    for (const Item& it : items) gi.push_back({it.source, it.f});
+    const auto run = verify::run_geometric(gi, exit_modes, g, !a.no_shrink, a.cex_dir, a.no_progress ? nullptr : &std::cerr);
+    std::cout << run.summary;
+    if (!a.report.empty()) write_text(a.report, run.report);
+    return run.fail == 0 && run.unknown == 0 ? kExitOk : kExitInvalid;
+  }
   const bool progress = !a.no_progress && isatty(2) && items.size() * exit_modes.size() > 1;
   const std::size_t total = items.size() * exit_modes.size();
   std::map<std::string, int> counts{{"pass", 0}, {"fail", 0}, {"unknown", 0}, {"sat", 0}, {"unsat", 0}};
@@ -260,6 +280,8 @@ const Registrar reg([](CLI::App& root, int* exit_code) {
   c->add_option("--models", a->models, "forward certificates for at most this many models (default 64)");
   c->add_option("--max-states", a->max_states, "exact solver's stored-state cap (default 5e6)");
   c->add_option("--max-expansions", a->max_expansions, "exact solver's expansion budget (default none)");
+  c->add_flag("--geometric", a->geometric, "check the gadgets built as a scene with the motion/grasp pipeline");
+  c->add_option("--rrt-iterations", a->rrt_iterations, "--geometric: also re-plan every leg with RRT* (this many iterations; default 0: exact replay only)");
   c->callback([a, exit_code] { *exit_code = run_verify(*a); });
 });
 

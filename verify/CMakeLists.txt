@@ -14,6 +14,15 @@ target_include_directories(crp_sat PRIVATE ${CRYPTOMINISAT5_INCLUDE_DIRS})
 target_link_libraries(crp_sat PUBLIC crp_common PRIVATE ${CRYPTOMINISAT5_LIBRARIES})
 
 file(GLOB CRP_VERIFY_SOURCES CONFIGURE_DEPENDS ${V}/src/verify_*.cpp)
+# verify_geometric.cpp (the gadget scenes) needs the scene oracle.
+# (geometry/ is added after verify/, so test for its directory, as the root does.)
+set(CRP_VERIFY_GEOMETRY OFF)
+if(EXISTS ${CMAKE_SOURCE_DIR}/geometry/CMakeLists.txt)
+  set(CRP_VERIFY_GEOMETRY ON)
+endif()
+if(NOT CRP_VERIFY_GEOMETRY)
+  list(FILTER CRP_VERIFY_SOURCES EXCLUDE REGEX "verify_geometric")
+endif()
 if(CRP_VERIFY_SOURCES)
   add_library(crp_verify STATIC ${CRP_VERIFY_SOURCES})
 else()
@@ -23,6 +32,9 @@ if(CRP_VERIFY_SOURCES)
   target_include_directories(crp_verify PUBLIC ${V}/include)
   target_link_libraries(crp_verify PUBLIC crp_common PRIVATE crp_reduction crp_sequencing crp_mpsat
     crp_sat crp_check nlohmann_json::nlohmann_json)
+  if(CRP_VERIFY_GEOMETRY)
+    target_link_libraries(crp_verify PUBLIC crp_geometry crp_reduction crp_scene_check)
+  endif()
 endif()
 
 # crp_scene_check - `crp check scene.json plan.json`: replays scene plans with

@@ -112,4 +112,34 @@ std::string plan_json_text(const Reduced& r, const std::vector<Step>& steps, con
 // `path`: .svg or .png. Throws InputError if the file cannot be written.
 void render(const Reduced& r, const std::string& path);
 
+
+// ======================================================================
+// The gadgets in geometry (paper Section 4.2-4.4, Fig. 5-6, built to
+// scale): a crp-scene v1 whose pieces are the instance's objects, with the
+// same names and order (docs/reduction.md, "The construction in geometry").
+// Data only: the scene oracle and the checkers live in geometry/ and
+// verify/.
+// ======================================================================
+
+struct SceneParams {
+  int exits = 0;              // 0: r.params.exits; 3 (M, L, R) or 2 (M, S)
+  double robot_radius = 30.0; // every length of the layout scales with radius / 30
+  double w1 = 0.0;            // <= 0: the smallest round w1 above the small terms
+};
+
+struct SceneBuild {
+  nlohmann::json scene;     // crp-scene v1; meta holds the numbers below and per-object roles
+  double w1 = 0, w2 = 0;    // the scene's w1, w2 (w2 / w1 as in the abstract instance)
+  double reach = 0;         // gripper reach chosen by the construction
+  double bound = 0;         // Lemma 1's nominal bound with these w1, w2
+  double threshold = 0;     // T_geo: upper bound on Lemma 1's plan of every model
+  double small_bound = 0;   // T_geo - bound: all small terms of that plan
+  double unsat_gap = 0;     // bound + min(2 w1, 2 W - 2 n w1, W) - T_geo
+};
+
+// Throws UsageError for impossible parameters (non-positive radius, a w1 too
+// small for the small terms, a bad exit count).
+SceneBuild build_scene(const Reduced& r, const SceneParams& p = {});
+nlohmann::json reduce_scene(const Reduced& r, const SceneParams& p = {});
+
 }  // namespace crp::reduction

@@ -1,0 +1,538 @@
+// The paper's NP-hardness gadgets (Tang & Yu, Section 4.2 variable gadget /
+// Fig. 5(a), 4.3 clause gadget / Fig. 5(b), 4.4 assembly / Fig. 6) built as
+// real planar polygons, to scale, as a crp-scene v1 for crp's own motion and
+// grasp model (docs/scene.md). Data only: this file knows no solver and no
+// geometry library; verify/ composes it with the scene oracle.
+//
+// The idea (docs/reduction.md, "The construction in geometry"): the paper's
+// robot is "powerful enough to grasp ... large objects by suitable handles"
+// and lifts objects at handles that are eps-close to an exit. crp's robot
+// stands at a base pose `reach` away from a grasp, along the grasp axis. So
+// every gadget piece lies in a sealed block that the robot never enters; it
+// drives in a hall under the block (from M), or, once the cap is gone, in
+// the same hall from L and R, and reaches up by `reach` to a handle. A
+// handle is a thin tab (narrower than the gripper opening) in a small void;
+// every other part is thicker than the opening, so only tabs are grasped. A
+// tab is "exposed" when nothing fills the finger space around it: the piece
+// that must go first owns a C-shaped cell around the tab. Long distances of
+// the reading (w1, w1 + w2) are where the tabs sit along the hall.
+#include <crp/reduction.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace crp::reduction {
+namespace {
+
+using nlohmann::json;
+
+struct Pt {
+  double x = 0, y = 0;
+};
+struct Rect {
+  double x0, y0, x1, y1;
+};
+
+// Outline of a union of axis-parallel rectangles, counter-clockwise, with
+// collinear vertices merged. Throws std::logic_error unless the union is one
+// simply connected piece with no corner-only contacts (a bug in the layout).
+std::vector<Pt> outline(const std::vector<Rect>& rs, const std::string& who) {
+  std::vector<double> xs, ys;
+  for (const Rect& r : rs) {
+    xs.push_back(r.x0), xs.push_back(r.x1), ys.push_back(r.y0), ys.push_back(r.y1);
+  }
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+  const int X = static_cast<int>(xs.size()) - 1, Y = static_cast<int>(ys.size()) - 1;
+  std::vector<char> fill(static_cast<std::size_t>(std::max(X, 0)) * std::max(Y, 0), 0);
+  auto at = [&](int i, int j) -> char { return i < 0 || j < 0 || i >= X || j >= Y ? 0 : fill[i * Y + j]; };
+  for (int i = 0; i < X; ++i)
+    for (int j = 0; j < Y; ++j) {
+      const double cx = (xs[i] + xs[i + 1]) / 2, cy = (ys[j] + ys[j + 1]) / 2;
+      for (const Rect& r : rs)
+        if (cx > r.x0 && cx < r.x1 && cy > r.y0 && cy < r.y1) {
+          fill[i * Y + j] = 1;
+          break;
+        }
+    }
+  // Directed boundary edges with the filled side on the left.
+  std::map<std::pair<int, int>, std::pair<int, int>> next;
+  std::size_t edges = 0;
+  auto add = [&](int a, int b, int c, int d) {
+    if (!next.emplace(std::pair{a, b}, std::pair{c, d}).second)
+      throw std::logic_error("scene layout: " + who + " touches itself at a corner");
+    ++edges;
+  };
+  for (int i = 0; i < X; ++i)
+    for (int j = 0; j < Y; ++j) {
+      if (!at(i, j)) continue;
+      if (!at(i, j - 1)) add(i, j, i + 1, j);
+      if (!at(i + 1, j)) add(i + 1, j, i + 1, j + 1);
+      if (!at(i, j + 1)) add(i + 1, j + 1, i, j + 1);
+      if (!at(i - 1, j)) add(i, j + 1, i, j);
+    }
+  if (next.empty()) throw std::logic_error("scene layout: " + who + " is empty");
+  std::vector<std::pair<int, int>> loop;
+  auto cur = next.begin()->first;
+  do {
+    loop.push_back(cur);
+    cur = next.at(cur);
+  } while (cur != loop.front() && loop.size() <= edges);
+  if (loop.size() != edges) throw std::logic_error("scene layout: " + who + " is not one simply connected piece");
+  std::vector<Pt> out;
+  const std::size_t n = loop.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto p = loop[(k + n - 1) % n], q = loop[k], r = loop[(k + 1) % n];
+    const bool straight = (p.first == q.first && q.first == r.first) || (p.second == q.second && q.second == r.second);
+    if (!straight) out.push_back({xs[q.first], ys[q.second]});
+  }
+  return out;
+}
+
+// Moves every edge of a counter-clockwise rectilinear polygon inwards by d.
+std::vector<Pt> inset(const std::vector<Pt>& P, double d) {
+  std::vector<Pt> out;
+  const std::size_t n = P.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Pt a = P[(k + n - 1) % n], v = P[k], b = P[(k + 1) % n];
+    auto unit = [](Pt u, Pt w) {
+      const double L = std::hypot(w.x - u.x, w.y - u.y);
+      return Pt{(w.x - u.x) / L, (w.y - u.y) / L};
+    };
+    const Pt d1 = unit(a, v), d2 = unit(v, b);
+    out.push_back({v.x + d * (-d1.y - d2.y), v.y + d * (d1.x + d2.x)});
+  }
+  return out;
+}
+
+json poly_json(const std::vector<Pt>& P) {
+  json a = json::array();
+  for (const Pt& p : P) a.push_back({p.x, p.y});
+  return a;
+}
+
+
+// ---------------------------------------------------------------- layout ---
+// Units are those of the default robot (radius 30); SceneParams scales them.
+// A cell is QC wide and QR tall; every piece is a union of cells (inset by
+// GAP/2 so that neighbours never touch), thin tabs and C-shaped cells.
+constexpr double QC = 110;    // column width: a C cell's far wall (QC - 62) stays thicker than the opening
+constexpr double QR = 120;    // row height
+constexpr double GAP = 2;     // clearance between neighbouring pieces
+constexpr double TAB_L = 60;  // tab length (along the tab)
+constexpr double TAB_T = 20;  // tab thickness before the inset (18 after): < max opening 40
+constexpr double NOTCH = 12;  // half height of the notch around a tab (tab half 10 + 2)
+constexpr double XC = 28;     // half width of the cap's spine: 54 wide, too narrow for the robot once empty
+constexpr double CAPT = 52;   // height of the cap's strip under the block: too low for the robot once empty
+constexpr double DOOR = 120;  // width of the cap's doors
+constexpr double WALL = 40;   // static wall between the hall and the block
+constexpr double LCOL = 240;  // width of the L / R columns outside the cap
+constexpr double EXITW = 120; // exit openings
+constexpr double BASE_MARGIN = 10;
+constexpr int CHICANES = 2;          // per side
+constexpr double CHICANE_GAP = 160;  // passage over / under a chicane wall
+
+struct Shape {
+  std::vector<Rect> rects;
+};
+
+class Layout {
+ public:
+  Layout(const Reduced& r, int exits, double w1) : r_(r), E_(exits), w1_(w1) {}
+  json build(double scale, SceneBuild& out);
+
+ private:
+  const Reduced& r_;
+  int E_;
+  double w1_;
+  double W_ = 0;
+  double rho_ = 0;      // the planner's grown robot radius (16-gon)
+  double Hh_ = 0, Y0_ = 0, R_ = 0, F_ = 0, yo_ = 0, Ytop_ = 0, ud_ = 0, xW_ = 0, yL_ = 0;
+  int rows_ = 1;
+  std::vector<Shape> shapes_;
+  std::vector<Rect> obstacles_;
+  struct Tab {
+    int object;
+    double x0, x1, yc;   // tab footprint along x (before the inset), centre line
+    bool from_top;       // base pose above (outer hall) instead of below (hall)
+  };
+  std::vector<Tab> tabs_;
+
+  // Bottom of a row; row -1 is the cap's strip (CAPT high), rows 0.. are QR high.
+  double yrow(int row) const { return row < 0 ? Y0_ : Y0_ + CAPT + QR * row; }
+  double yc(int row) const { return yrow(row) + QR / 2; }
+  // x of distance u from the centre on side s (-1 left, +1 right).
+  static double X(int s, double u) { return s * u; }
+  Rect R(int s, double u0, double u1, double y0, double y1) const {
+    const double a = X(s, u0), b = X(s, u1);
+    return {std::min(a, b), y0, std::max(a, b), y1};
+  }
+  // Cell of N-zone column j (u from XC + QC j) or CL-zone column j (u from W + QC j).
+  double nu(int j) const { return XC + QC * j; }
+  double cu(int j) const { return W_ + QC * j; }
+  void add(int k, Rect rc) { shapes_[k].rects.push_back(rc); }
+  void row_cells(int k, int s, int row, double u0, double u1) { add(k, R(s, u0, u1, yrow(row), yrow(row) + QR)); }
+  // Tab of object k in `row`, rooted at distance u_root, pointing outward
+  // (dir +1: towards larger u) or inward (dir -1).
+  void tab(int k, int s, int row, double u_root, int dir, bool from_top = false) {
+    const double c = yc(row);
+    const double ua = u_root, ub = u_root + dir * TAB_L;
+    add(k, R(s, std::min(ua, ub), std::max(ua, ub), c - TAB_T / 2, c + TAB_T / 2));
+    const Rect t = R(s, std::min(ua, ub), std::max(ua, ub), 0, 0);
+    tabs_.push_back({k, t.x0, t.x1, c, from_top});
+  }
+  // C-shaped cell of object k around a tab rooted at u_root pointing dir.
+  void cshape(int k, int s, int row, double u_root, int dir) {
+    const double y0 = yrow(row), y1 = y0 + QR, c = yc(row);
+    const double ua = u_root, ub = u_root + dir * QC, un = u_root + dir * (TAB_L + GAP);
+    const double lo = std::min(ua, ub), hi = std::max(ua, ub);
+    add(k, R(s, lo, hi, y0, c - NOTCH));
+    add(k, R(s, lo, hi, c + NOTCH, y1));
+    add(k, R(s, std::min(un, ub), std::max(un, ub), c - NOTCH, c + NOTCH));
+  }
+};
+
+json Layout::build(double scale, SceneBuild& out) {
+  const Reduced& r = r_;
+  const int n = r.n, m = r.m;
+  const int K = static_cast<int>(r.instance.objects.size());
+  shapes_.assign(K, {});
+  // w2 keeps the abstract instance's ratio w2 / w1 (default 4 (n + 2)).
+  W_ = w1_ + w1_ * r.params.w2 / r.params.w1;
+  const double w2 = W_ - w1_;
+  rho_ = 30.0 / std::cos(std::acos(-1.0) / 16);
+
+  mpsat::Embedding emb;
+  if (n > 0) emb = mpsat::embed(r.encoded);
+  std::vector<int> enc_of_var(r.input.num_vars + 1, 0), enc_of_clause(r.input.clauses.size(), -1);
+  for (int i = 1; i <= n; ++i) enc_of_var[r.var_of[i]] = i;
+  for (int j = 0; j < m; ++j) enc_of_clause[r.clause_of[j]] = j;
+  std::map<std::pair<int, int>, int> conn;  // (encoded var, encoded clause) -> object
+  std::vector<int> clause_obj(m, -1);
+  int gray[2] = {-1, -1};
+  for (int k = 0; k < K; ++k) {
+    const Piece& p = r.pieces[k];
+    if (p.role == Role::lime || p.role == Role::yellow) conn[{enc_of_var[p.var], enc_of_clause[p.clause]}] = k;
+    if (p.role == Role::clause) clause_obj[enc_of_clause[p.clause]] = k;
+    if (p.role == Role::gray_left) gray[0] = k;
+    if (p.role == Role::gray_right) gray[1] = k;
+  }
+
+  // Rows: -1 cap row, 0 grays and clause extensions, then one band per
+  // variable (x1 lowest, as in Fig. 6): cheap row, two rows per connection
+  // (legs in the embedding's order, bottom-up), G/O row, P row.
+  std::vector<int> base(n + 2, 1), Kb(n + 1, 0);
+  int row = 1;
+  for (int i = 1; i <= n; ++i) {
+    base[i] = row;
+    Kb[i] = static_cast<int>(std::max(emb.pos_legs[i].size(), emb.neg_legs[i].size()));
+    row += 3 + 2 * Kb[i];
+  }
+  rows_ = row;  // rows 0 .. rows_-1
+  // Vertical sizes: every tab centre yc(row) must put its base pose
+  // (yc - reach) inside the hall [rho, Hh - rho] with a margin.
+  Hh_ = QR * (rows_ - 1) + 2 * (rho_ + BASE_MARGIN) + 40;
+  Y0_ = Hh_ + WALL;
+  R_ = yc(0) - (rho_ + BASE_MARGIN + 20);
+  const double y_max = yc(rows_ - 1);
+  const double block_top = yrow(rows_);
+  F_ = y_max + R_ + 2 * rho_ + 60;       // filler top: no block tab reaches above it
+  yo_ = F_ + 80;                          // the cap's outer tab
+  Ytop_ = yo_ + R_ + rho_ + 200;
+  yL_ = Hh_ / 2;
+
+  // Horizontal sizes.
+  int maxh = 1;
+  for (int j = 0; j < m; ++j) maxh = std::max(maxh, emb.height[j]);
+  ud_ = W_ + QC * (3 * maxh + 2) + 200;  // inner face of a door
+  xW_ = -(ud_ + DOOR + LCOL);            // workspace's left edge
+
+  // ---- the cap (level 0): doors, cap row, spine, inner and outer tabs ----
+  const int cap = r.cap;
+  add(cap, {-(ud_ + DOOR), yrow(-1), ud_ + DOOR, yrow(-1) + CAPT});
+  for (int s : {-1, 1}) add(cap, R(s, ud_, ud_ + DOOR, 0, yrow(-1) + CAPT));
+  add(cap, {-XC, yrow(-1), XC, yo_ + QR / 2});
+  tab(cap, -1, 0, XC, +1);  // inner handle, under the P's
+  {
+    const double c = yo_;
+    add(cap, {-XC - TAB_L, c - TAB_T / 2, -XC, c + TAB_T / 2});
+    tabs_.push_back({cap, -XC - TAB_L, -XC, c, true});
+  }
+
+  // ---- variable gadgets (Fig. 5(a)) and connections' inner ends ----
+  for (int i = 1; i <= n; ++i) {
+    const int P = r.purple[i];
+    const int prow = base[i] + 2 + 2 * Kb[i], grow = prow - 1, cheap = base[i];
+    add(P, {-nu(3), yrow(prow), nu(3), yrow(prow) + QR});
+    for (int s : {-1, 1}) {
+      const int G = s < 0 ? r.green[i] : r.orange[i];
+      const auto& legs = s < 0 ? emb.pos_legs[i] : emb.neg_legs[i];
+      const int k = static_cast<int>(legs.size());
+      // P's handle on this side, exposed by G (or O).
+      tab(P, s, prow, nu(3), +1);
+      cshape(G, s, prow, nu(3), +1);
+      // G: cheap row cols 0..2, connection rows cols 0..2, its own row out to w1.
+      row_cells(G, s, cheap, nu(0), nu(3));
+      for (int rr = cheap + 1; rr < grow; ++rr) {
+        const bool tab_row = (rr - cheap - 1) % 2 == 0 && (rr - cheap - 1) / 2 < k;
+        row_cells(G, s, rr, nu(0), tab_row ? nu(2) : nu(3));  // column 2 of a tab row: the C cell below
+      }
+      row_cells(G, s, grow, nu(0), w1_);
+      tab(G, s, grow, w1_, +1);  // the outer end, 2 w1 from M
+      for (int j = 0; j < k; ++j) {
+        const int c = legs[j];
+        const int l = conn.at({i, c});
+        const int lo = cheap + 1 + 2 * j;
+        // Connection body: two rows from N column 3 to its clause's bar.
+        const int bar = 3 * emb.height[c];
+        add(l, R(s, nu(3), cu(bar - 1), yrow(lo), yrow(lo) + 2 * QR));
+        tab(l, s, lo, nu(3), -1);          // inner end, under G
+        cshape(G, s, lo, nu(3), -1);
+        if (j == 0) {                      // the lowest connection covers G's lowest part
+          tab(G, s, cheap, nu(3), +1);
+          cshape(l, s, cheap, nu(3), +1);
+        }
+        // Outer end and the clause's handle for this connection (Fig. 5(b)).
+        const int B = clause_obj[c];
+        tab(l, s, lo, cu(bar - 1), +1);
+        cshape(B, s, lo, cu(bar - 1), +1);
+        tab(B, s, lo + 1, cu(bar), -1);
+        cshape(l, s, lo + 1, cu(bar), -1);
+      }
+    }
+  }
+  // Clause bars, and the extension of each side's lowest-placed clause down
+  // to its gray object (Section 4.4 (i)).
+  for (int s : {-1, 1}) {
+    int lowest = -1, lowest_row = 1 << 30;
+    std::map<int, std::pair<int, int>> span;  // clause -> rows
+    for (int i = 1; i <= n; ++i) {
+      const auto& legs = s < 0 ? emb.pos_legs[i] : emb.neg_legs[i];
+      for (std::size_t j = 0; j < legs.size(); ++j) {
+        const int lo = base[i] + 1 + 2 * static_cast<int>(j);
+        auto [it, fresh] = span.emplace(legs[j], std::pair{lo, lo + 1});
+        if (!fresh) {
+          it->second.first = std::min(it->second.first, lo);
+          it->second.second = std::max(it->second.second, lo + 1);
+        }
+        if (lo < lowest_row) lowest_row = lo, lowest = legs[j];
+      }
+    }
+    for (auto [c, rr] : span) {
+      const int bar = 3 * emb.height[c];
+      const int from = c == lowest ? 0 : rr.first;
+      add(clause_obj[c], R(s, cu(bar), cu(bar + 1), yrow(from), yrow(rr.second) + QR));
+    }
+    const int g = gray[s < 0 ? 0 : 1];
+    row_cells(g, s, 0, nu(1), nu(4));
+    tab(g, s, 0, nu(4), +1);
+    if (lowest >= 0) {
+      const int B = clause_obj[lowest];
+      cshape(B, s, 0, nu(4), +1);
+      add(B, R(s, nu(5), cu(3 * emb.height[lowest] + 1), yrow(0), yrow(0) + QR));
+    }
+  }
+
+  // ---- static obstacles: wall over the hall, block walls, filler ----
+  obstacles_.push_back({-ud_ + 1, Hh_, ud_ - 1, Y0_ - 1});
+  for (int s : {-1, 1}) {
+    obstacles_.push_back(R(s, ud_, ud_ + DOOR, yrow(0) + 1, F_));
+    obstacles_.push_back(R(s, XC + 1, ud_ - 1, block_top + 1, F_));
+    // Chicanes in the hall between the w1 handles and the clauses: the
+    // route inside the workspace from a side exit to the middle becomes
+    // longer than the way round outside plus any local trip, as in the
+    // reading, where only travel outside joins the exits' neighbourhoods
+    // (docs/reduction.md). Two walls each, over and under.
+    for (int c = 1; c <= CHICANES; ++c) {
+      const double u = w1_ + w2 * c / (CHICANES + 1.0);
+      obstacles_.push_back(R(s, u, u + 100, 1, Hh_ - CHICANE_GAP));
+      obstacles_.push_back(R(s, u + 400, u + 500, CHICANE_GAP, Hh_ - 1));
+    }
+  }
+
+  // ---- the scene ----
+  const double S = scale;
+  auto sp = [&](std::vector<Pt> P) {
+    for (Pt& p : P) p.x *= S, p.y *= S;
+    return P;
+  };
+  json scene;
+  scene["format"] = "crp-scene";
+  scene["version"] = 1;
+  scene["name"] = "crp-reduction-gadgets";
+  const double xE = -xW_;
+  scene["workspace"] = poly_json(sp({{xW_, 0}, {xE, 0}, {xE, Ytop_}, {xW_, Ytop_}}));
+  json obs = json::array();
+  for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+    const Rect& o = obstacles_[k];
+    obs.push_back({{"name", "wall" + std::to_string(k)}, {"polygon", poly_json(sp({{o.x0, o.y0}, {o.x1, o.y0}, {o.x1, o.y1}, {o.x0, o.y1}}))}});
+  }
+  scene["obstacles"] = obs;
+  json ex = json::array();
+  ex.push_back({{"name", "M"}, {"from", {-EXITW / 2 * S, 0.0}}, {"to", {EXITW / 2 * S, 0.0}}});
+  ex.push_back({{"name", E_ == 3 ? "L" : "S"}, {"from", {xW_ * S, (yL_ + EXITW / 2) * S}}, {"to", {xW_ * S, (yL_ - EXITW / 2) * S}}});
+  if (E_ == 3) ex.push_back({{"name", "R"}, {"from", {xE * S, (yL_ - EXITW / 2) * S}}, {"to", {xE * S, (yL_ + EXITW / 2) * S}}});
+  scene["exits"] = ex;
+  scene["start"] = "M";
+  scene["robot"] = {{"radius", 30.0 * S}};
+  scene["gripper"] = {{"max_opening", 40.0 * S}, {"finger", {{"width", 26.0 * S}, {"depth", 14.0 * S}}}, {"reach", R_ * S}};
+  json objs = json::array(), ometa = json::object();
+  for (int k = 0; k < K; ++k) {
+    const std::string& name = r.instance.objects[k].name;
+    const auto P = inset(outline(shapes_[k].rects, name), GAP / 2);
+    json o{{"name", name}, {"polygon", poly_json(sp(P))}};
+    if (k != cap) o["level"] = 1;
+    objs.push_back(o);
+    ometa[name] = r.instance.objects[k].extra;
+  }
+  scene["objects"] = objs;
+
+  // ---- the threshold (upper bound on Lemma 1's plan, any model) ----
+  const double r1 = rho_ + 0.5;
+  auto ub = [&](int exit, const Tab& t) {
+    const double bx = (t.x0 + t.x1) / 2, by = t.from_top ? t.yc + R_ : t.yc - R_;
+    // Straight segments inside the convex hall (docs/reduction.md): from the
+    // exit midpoint r1 into the room, then straight to the base pose.
+    double ex_x = 0, ex_y = r1;
+    if (exit == 1) ex_x = xW_ + r1, ex_y = yL_;
+    if (exit == 2) ex_x = xE - r1, ex_y = yL_;
+    // base poses of one tab span its grasp positions; take the farthest.
+    const double dx = std::max(std::fabs(t.x0 + 14 - ex_x), std::fabs(t.x1 - 14 - ex_x));
+    return 2 * (r1 + std::hypot(dx, by - ex_y));
+  };
+  std::vector<std::vector<const Tab*>> tabs_of(K);
+  for (const Tab& t : tabs_) tabs_of[t.object].push_back(&t);
+  const int Mx = 0, Lx = 1, Rx = E_ == 3 ? 2 : 1;
+  auto side_exit = [&](int k) {
+    const Piece& p = r.pieces[k];
+    if (p.role == Role::lime || p.role == Role::gray_left) return Lx;
+    if (p.role == Role::yellow || p.role == Role::gray_right) return Rx;
+    if (p.role == Role::clause) {
+      // the clause's side: the side of its first connection
+      for (const auto& [key, obj] : conn)
+        if (key.second == enc_of_clause[p.clause]) return r.pieces[obj].role == Role::lime ? Lx : Rx;
+    }
+    return Mx;
+  };
+  auto max_ub = [&](int k, int exit, auto pred) {
+    double best = 0;
+    for (const Tab* t : tabs_of[k])
+      if (pred(*t)) best = std::max(best, ub(exit, *t));
+    return best;
+  };
+  auto near_tab = [&](const Tab& t) { return std::fabs((t.x0 + t.x1) / 2) < W_ / 2 && !t.from_top; };
+  auto far_tab = [&](const Tab& t) { return std::fabs((t.x0 + t.x1) / 2) >= W_ / 2; };
+  auto w1_tab = [&](const Tab& t) { return std::fabs(std::fabs((t.x0 + t.x1) / 2) - w1_) < 2 * QC; };
+  auto local_tab = [&](const Tab& t) { return near_tab(t) && !w1_tab(t); };
+  double T = 0;
+  for (int i = 1; i <= n; ++i) {
+    const int g = r.green[i], o = r.orange[i];
+    const double gfar = max_ub(g, Mx, w1_tab), ofar = max_ub(o, Mx, w1_tab);
+    const double gl = max_ub(g, Mx, local_tab), ol = max_ub(o, Mx, local_tab);
+    T += std::max(gfar + ol, ofar + gl);
+    T += max_ub(r.purple[i], Mx, local_tab);
+  }
+  for (int k = 0; k < K; ++k) {
+    const Role ro = r.pieces[k].role;
+    if (ro == Role::lime || ro == Role::yellow)
+      T += std::max(max_ub(k, Mx, local_tab), max_ub(k, side_exit(k), far_tab));
+    else if (ro == Role::clause) T += max_ub(k, side_exit(k), far_tab);
+    else if (ro == Role::gray_left || ro == Role::gray_right) T += max_ub(k, Mx, local_tab);
+  }
+  T += max_ub(cap, Mx, local_tab);
+  // Exit travel of the tour (derived: the walk along the boundary).
+  const double WL = -xW_ + yL_;
+  T += E_ == 3 ? 4 * WL : 2 * WL;
+
+  const double B = E_ == 3 ? (2.0 * n + 4) * w1_ + 4 * w2 : (2.0 * n + 2) * w1_ + 2 * w2;
+  const double gap_abs = std::min({2 * w1_, 2 * W_ - 2.0 * n * w1_, W_});
+  out.w1 = w1_ * S;
+  out.w2 = w2 * S;
+  out.bound = B * S;
+  out.threshold = T * S;
+  out.small_bound = (T - B) * S;
+  out.unsat_gap = (B + gap_abs - T) * S;
+  out.reach = R_ * S;
+
+  json meta;
+  meta["generator"] = "crp reduce --scene (paper Section 4, Fig. 5-6, built to scale)";
+  meta["formula"] = r.instance.meta.value("formula", "");
+  meta["construction"] = r.instance.meta.value("construction", "normalised");
+  meta["gray_rule"] = r.instance.meta.value("gray_rule", "lowest");
+  meta["exits"] = E_;
+  meta["vars"] = n;
+  meta["clauses"] = m;
+  meta["input_vars"] = r.input.num_vars;
+  meta["input_clauses"] = r.input.clauses.size();
+  meta["eliminated"] = r.instance.meta.value("eliminated", json::array());
+  meta["scale"] = S;
+  meta["w1"] = out.w1;
+  meta["w2"] = out.w2;
+  meta["bound"] = out.bound;
+  meta["threshold"] = out.threshold;
+  meta["small_terms"] = out.small_bound;
+  meta["unsat_gap"] = out.unsat_gap;
+  meta["claim"] = "formula satisfiable <=> optimum <= threshold; unsatisfiable => optimum >= threshold + unsat_gap";
+  meta["decode"] = "x_v = true iff G_v is removed before the cap";
+  meta["dimensions"] = {{"robot_radius", 30.0 * S},
+                        {"reach", R_ * S},
+                        {"max_opening", 40.0 * S},
+                        {"finger_width", 26.0 * S},
+                        {"finger_depth", 14.0 * S},
+                        {"column", QC * S},
+                        {"row", QR * S},
+                        {"piece_thickness_min", (std::min(QC, QR) - GAP) * S},
+                        {"tab", {TAB_L * S, (TAB_T - GAP) * S}},
+                        {"gap", GAP * S},
+                        {"hall_height", Hh_ * S},
+                        {"door_width", DOOR * S},
+                        {"side_column_width", LCOL * S},
+                        {"exit_width", EXITW * S},
+                        {"rows", rows_},
+                        {"levels", "cap 0 (the purples lie on it), every other piece 1"}};
+  meta["objects"] = ometa;
+  json handles = json::array();
+  for (const Tab& t : tabs_)
+    handles.push_back({{"object", r.instance.objects[t.object].name}, {"x", {t.x0 * S, t.x1 * S}}, {"y", t.yc * S},
+                       {"base", t.from_top ? "above" : "below"}});
+  meta["handles"] = handles;
+  scene["meta"] = meta;
+  return scene;
+}
+
+}  // namespace
+
+SceneBuild build_scene(const Reduced& r, const SceneParams& p) {
+  const int exits = p.exits == 0 ? r.params.exits : p.exits;
+  if (exits != 3 && exits != 2) throw UsageError("reduce --scene: --exits must be 3 or 2, got " + std::to_string(exits));
+  if (!(std::isfinite(p.robot_radius) && p.robot_radius > 0))
+    throw UsageError("reduce --scene: --robot-radius must be a positive number");
+  if (!std::isfinite(p.w1) || p.w1 < 0) throw UsageError("reduce --scene: --scene-w1 must be a positive number");
+  if (exits == 2) throw UsageError("reduce --scene: the two-exit (Corollary 1) scene is not built yet; use --exits 3");
+  const double scale = p.robot_radius / 30.0;
+  // The small terms do not depend on w1; measure them once, then choose w1
+  // so that they stay below w1 (the UNSAT gap is 2 w1 minus them).
+  double w1 = p.w1 / scale;
+  SceneBuild out;
+  if (w1 <= 0) {
+    Layout probe(r, exits, 1e6);
+    SceneBuild tmp;
+    probe.build(1.0, tmp);
+    w1 = std::ceil(tmp.small_bound / 1000.0) * 1000.0;
+  }
+  Layout lay(r, exits, w1);
+  out.scene = lay.build(scale, out);
+  if (!(out.unsat_gap > 0))
+    throw UsageError("reduce --scene: w1 = " + std::to_string(out.w1) + " is too small: the small terms (" +
+                     std::to_string(out.small_bound) + ") reach the UNSAT gap");
+  return out;
+}
+
+nlohmann::json reduce_scene(const Reduced& r, const SceneParams& p) { return build_scene(r, p).scene; }
+
+}  // namespace crp::reduction
