@@ -9,6 +9,7 @@
 #include <crp/reduction.hpp>
 #include <crp/sat.hpp>
 #include <crp/sequencing.hpp>
+#include <crp/verify_geometric.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -127,14 +128,25 @@ int run_reduce(const ReduceArgs& a) {
   std::vector<Step> plan;
   if (!a.plan_for.empty()) plan = reduction::forward_plan(r, parse_assignment(a.plan_for, f));
   std::vector<Step> decoded_plan;
-  if (!a.decode_plan.empty()) decoded_plan = read_plan_steps(a.decode_plan, r);
+  if (!a.decode_plan.empty()) decoded_plan = read_plan_steps(a.decode_plan, r);  // objects by name: abstract or scene plans
   if (a.abstract_out.empty() && a.scene_out.empty()) throw UsageError("reduce: give --abstract OUT.json, --scene OUT.json or both");
   reduction::SceneBuild sb;
+  std::string scene_plan_text;
   if (!a.scene_out.empty()) {
     reduction::SceneParams sp;
     sp.exits = a.exits;
     sp.robot_radius = a.robot_radius;
     sb = reduction::build_scene(r, sp);
+    if (!a.plan_for.empty()) {
+      // Lemma 1's plan in the scene: the abstract plan's order and exits,
+      // every step evaluated by the scene oracle (grasp, base, paths).
+      const reduction::Reduced rg = verify::reduce_like_scene(f, p, sb);
+      const geo::SceneProblem prob(geo::parse_scene(sb.scene, a.scene_out));
+      const Result fr = verify::scene_forward_plan(prob, rg, parse_assignment(a.plan_for, f));
+      auto pj = verify::scene_plan_json(prob, fr, "reduction-forward");
+      pj["threshold"] = sb.threshold;
+      scene_plan_text = pj.dump(1) + "\n";
+    }
   }
   // Everything was computed; now write.
   Instance inst = r.instance;
@@ -159,7 +171,15 @@ int run_reduce(const ReduceArgs& a) {
     std::cout << "scene: w1=" << sb.w1 << " w2=" << sb.w2 << " reach=" << sb.reach << " bound=" << sb.bound
               << " T_geo=" << sb.threshold << " (small terms " << sb.small_bound << ") unsat_gap=" << sb.unsat_gap
               << "\nwrote " << a.scene_out << "\n";
-  if (!a.plan_for.empty()) {
+  if (!a.plan_for.empty() && !scene_plan_text.empty()) {
+    const double cost = nlohmann::json::parse(scene_plan_text)["cost"].get<double>();
+    if (a.plan_out.empty()) std::cout << scene_plan_text;
+    else {
+      write_text(a.plan_out, scene_plan_text);
+      std::cout << "forward plan in the scene: cost " << cost << " <= T_geo " << sb.threshold << ", wrote " << a.plan_out
+                << "\n";
+    }
+  } else if (!a.plan_for.empty()) {
     std::string text = reduction::plan_json_text(r, plan, "reduction-forward");
     {
       auto j = nlohmann::json::parse(text);
@@ -179,8 +199,9 @@ int run_reduce(const ReduceArgs& a) {
     double cost = 0;
     for (const Step& s : decoded_plan) cost += s.cost;
     const bool ok = reduction::satisfies(f, d.assignment);
-    std::cout << "decoded " << a.decode_plan << " (cost " << cost << (cost <= r.threshold ? " <= " : " > ")
-              << "T): " << model_line(d.assignment) << (ok ? " satisfies" : " does NOT satisfy") << " the formula"
+    const double T = a.scene_out.empty() ? r.threshold : sb.threshold;
+    std::cout << "decoded " << a.decode_plan << " (cost " << cost << (cost <= T ? " <= " : " > ")
+              << (a.scene_out.empty() ? "T): " : "T_geo): ") << model_line(d.assignment) << (ok ? " satisfies" : " does NOT satisfy") << " the formula"
               << (d.exactly_one ? "" : " (some variable had both or neither literal object before the cap)") << "\n";
   }
   return kExitOk;
@@ -202,7 +223,7 @@ const Registrar reg([](CLI::App& root, int* exit_code) {
   c->add_option("--robot-radius", a->robot_radius, "robot radius of the scene (default 30); the layout scales with it");
   c->add_option("--svg", a->svg_out, "draw the gadget layout (after Fig. 6) as SVG");
   c->add_option("--png", a->png_out, "draw the gadget layout as PNG");
-  c->add_option("--plan-for", a->plan_for, "assignment '1 -2 3 ...' or 'sat': write Lemma 1's plan for it");
+  c->add_option("--plan-for", a->plan_for, "assignment '1 -2 3 ...' or 'sat': write Lemma 1's plan for it (in the scene with --scene)");
   c->add_option("--plan", a->plan_out, "where --plan-for writes the crp-plan (default stdout)");
   c->add_option("--decode", a->decode_plan, "a crp-plan for this instance: print the assignment it encodes");
   c->callback([a, exit_code] { *exit_code = run_reduce(*a); });

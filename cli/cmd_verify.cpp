@@ -50,7 +50,7 @@ struct VerifyArgs {
   std::uint64_t max_states = 5'000'000;
   std::uint64_t max_expansions = 0;
   bool geometric = false;        // --geometric: the gadgets as a scene (docs/reduction.md)
-  unsigned rrt_iterations = 0;  // --geometric: 0 = replay without RRT* re-planning
+  unsigned rrt_iterations = 3000;  // --geometric: 0 = replay without RRT* re-planning
 };
 
 struct Item {
@@ -281,7 +281,7 @@ const Registrar reg([](CLI::App& root, int* exit_code) {
   c->add_option("--max-states", a->max_states, "exact solver's stored-state cap (default 5e6)");
   c->add_option("--max-expansions", a->max_expansions, "exact solver's expansion budget (default none)");
   c->add_flag("--geometric", a->geometric, "check the gadgets built as a scene with the motion/grasp pipeline");
-  c->add_option("--rrt-iterations", a->rrt_iterations, "--geometric: also re-plan every leg with RRT* (this many iterations; default 0: exact replay only)");
+  c->add_option("--rrt-iterations", a->rrt_iterations, "--geometric: RRT* iterations per leg of the replay checker (default 3000; 0: exact replay only)");
   c->callback([a, exit_code] { *exit_code = run_verify(*a); });
 });
 

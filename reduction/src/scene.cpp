@@ -132,7 +132,6 @@ constexpr double CAPT = 52;   // height of the cap's strip under the block: too 
 constexpr double DOOR = 120;  // width of the cap's doors
 constexpr double WALL = 40;   // static wall between the hall and the block
 constexpr double LCOL = 240;  // width of the L / R columns outside the cap
-constexpr double EXITW = 120; // exit openings
 constexpr double BASE_MARGIN = 10;
 constexpr int CHICANES = 2;          // per side
 constexpr double CHICANE_GAP = 160;  // passage over / under a chicane wall
@@ -374,9 +373,14 @@ json Layout::build(double scale, SceneBuild& out) {
   }
   scene["obstacles"] = obs;
   json ex = json::array();
-  ex.push_back({{"name", "M"}, {"from", {-EXITW / 2 * S, 0.0}}, {"to", {EXITW / 2 * S, 0.0}}});
-  ex.push_back({{"name", E_ == 3 ? "L" : "S"}, {"from", {xW_ * S, (yL_ + EXITW / 2) * S}}, {"to", {xW_ * S, (yL_ - EXITW / 2) * S}}});
-  if (E_ == 3) ex.push_back({{"name", "R"}, {"from", {xE * S, (yL_ - EXITW / 2) * S}}, {"to", {xE * S, (yL_ + EXITW / 2) * S}}});
+  // M opens under the whole middle zone for the same reason.
+  const double mid_half = nu(6) + TAB_L;
+  ex.push_back({{"name", "M"}, {"from", {-mid_half * S, 0.0}}, {"to", {mid_half * S, 0.0}}});
+  // The side exits open over the hall's whole height (less a margin), so
+  // that every leg from them into the hall is one straight segment.
+  const double side_half = Hh_ / 2 - 10;
+  ex.push_back({{"name", E_ == 3 ? "L" : "S"}, {"from", {xW_ * S, (yL_ + side_half) * S}}, {"to", {xW_ * S, (yL_ - side_half) * S}}});
+  if (E_ == 3) ex.push_back({{"name", "R"}, {"from", {xE * S, (yL_ - side_half) * S}}, {"to", {xE * S, (yL_ + side_half) * S}}});
   scene["exits"] = ex;
   scene["start"] = "M";
   scene["robot"] = {{"radius", 30.0 * S}};
@@ -492,7 +496,8 @@ json Layout::build(double scale, SceneBuild& out) {
                         {"hall_height", Hh_ * S},
                         {"door_width", DOOR * S},
                         {"side_column_width", LCOL * S},
-                        {"exit_width", EXITW * S},
+                        {"exit_width_middle", 2 * (nu(6) + TAB_L) * S},
+                        {"exit_width_side", (Hh_ - 20) * S},
                         {"rows", rows_},
                         {"levels", "cap 0 (the purples lie on it), every other piece 1"}};
   meta["objects"] = ometa;
