@@ -135,6 +135,7 @@ constexpr double LCOL = 240;  // width of the L / R columns outside the cap
 constexpr double BASE_MARGIN = 10;
 constexpr int CHICANES = 2;          // per side
 constexpr double CHICANE_GAP = 160;  // passage over / under a chicane wall
+constexpr double HALL_MIN = 1600;    // lowest hall
 
 struct Shape {
   std::vector<Rect> rects;
@@ -235,7 +236,8 @@ json Layout::build(double scale, SceneBuild& out) {
   rows_ = row;  // rows 0 .. rows_-1
   // Vertical sizes: every tab centre yc(row) must put its base pose
   // (yc - reach) inside the hall [rho, Hh - rho] with a margin.
-  Hh_ = QR * (rows_ - 1) + 2 * (rho_ + BASE_MARGIN) + 40;
+  // (At least HALL_MIN: the chicanes need the height to make their detour.)
+  Hh_ = std::max(HALL_MIN, QR * (rows_ - 1) + 2 * (rho_ + BASE_MARGIN) + 40);
   Y0_ = Hh_ + WALL;
   R_ = yc(0) - (rho_ + BASE_MARGIN + 20);
   const double y_max = yc(rows_ - 1);
@@ -523,15 +525,28 @@ SceneBuild build_scene(const Reduced& r, const SceneParams& p) {
   // The small terms do not depend on w1; measure them once, then choose w1
   // so that they stay below w1 (the UNSAT gap is 2 w1 minus them).
   double w1 = p.w1 / scale;
+  const double w1_min = 4 * (XC + 8 * QC);  // the middle zone must fit well inside w1
+  if (w1 > 0 && w1 < w1_min)
+    throw UsageError("reduce --scene: w1 = " + std::to_string(p.w1) + " is below the layout's minimum " +
+                     std::to_string(w1_min * scale));
   SceneBuild out;
   if (w1 <= 0) {
-    Layout probe(r, exits, 1e6);
-    SceneBuild tmp;
-    probe.build(1.0, tmp);
-    w1 = std::ceil(tmp.small_bound / 1000.0) * 1000.0;
+    // Round up with a 10 % margin; the small terms move a little with w1
+    // (they include the geometry around the w1 handles), so re-measure.
+    w1 = 1e6;
+    for (int it = 0; it < 4; ++it) {
+      Layout probe(r, exits, w1);
+      SceneBuild tmp;
+      probe.build(1.0, tmp);
+      const double want = std::max(w1_min, std::ceil(1.1 * tmp.small_bound / 1000.0) * 1000.0);
+      if (want == w1) break;
+      w1 = want;
+    }
   }
   Layout lay(r, exits, w1);
   out.scene = lay.build(scale, out);
+  if (p.w1 <= 0 && !(out.small_bound < out.w1))
+    throw std::logic_error("reduce --scene: the chosen w1 does not exceed the small terms");
   if (!(out.unsat_gap > 0))
     throw UsageError("reduce --scene: w1 = " + std::to_string(out.w1) + " is too small: the small terms (" +
                      std::to_string(out.small_bound) + ") reach the UNSAT gap");

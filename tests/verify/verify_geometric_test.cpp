@@ -1,0 +1,128 @@
+// Tests of `crp verify reduction --geometric` (verify/src/verify_geometric.cpp;
+// paper Section 4.4, Lemma 1 and Theorem 1 on the gadgets built to scale):
+// on small formulas the whole chain runs (scene valid, Lemma 1's plans
+// replayed by the independent scene checker, exact optimum on the scene
+// oracle against the threshold, backward decoding), and on the paper's Fig. 4
+// formula the scene-side certificates and the abstraction check run within a
+// counted budget. Counted budgets only, no wall-clock thresholds.
+#include <catch2/catch.hpp>
+
+#ifdef CRP_HAVE_GEOMETRY
+
+#include <crp/mpsat.hpp>
+#include <crp/reduction.hpp>
+#include <crp/scene_check.hpp>
+#include <crp/verify_geometric.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace v = crp::verify;
+namespace red = crp::reduction;
+
+namespace {
+
+const char* kFig4 = "c paper Fig. 4\np cnf 5 5\n1 2 0\n1 3 4 0\n1 4 5 0\n-1 -2 -3 0\n-3 -4 -5 0\n";
+
+v::GeoOptions options(int exits) {
+  v::GeoOptions o;
+  o.params.exits = exits;
+  o.forward_max_models = 2;
+  o.replay.rrt_iterations = 1500;
+  o.random_states = 4;
+  o.limits.max_expansions = 400'000;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("geometric: xor2 is SAT, OPT <= T_geo, decodes to a model", "[verify][geometric]") {
+  const auto f = crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n", "xor2");
+  const v::GeoCheck c = v::check_geometric(f, options(3));
+  INFO(c.message);
+  REQUIRE(c.outcome == v::Outcome::pass);
+  CHECK(c.sat);
+  CHECK(c.opt <= c.threshold);
+  CHECK(c.opt >= c.bound);            // Lemma 1's bound holds in geometry too
+  CHECK(c.models_checked == 2);
+  CHECK(c.forward_max_replay <= c.threshold);
+  CHECK(c.stray_grasps == 0);         // only handles can be grasped
+  CHECK(c.grasps > 0);
+  CHECK(!c.decoded.empty());
+  CHECK(c.abstraction.scene_only_undominated == 0);
+  // The only abstract moves the scene lacks: the cap's outer handle while a
+  // purple still lies on it (the cap is under the purples).
+  for (const auto& e : c.abstraction.examples)
+    if (e.side == "abstract") CHECK(e.object == "cap");
+}
+
+TEST_CASE("geometric: unsat_units and unsat_pairs have OPT > T_geo + gap", "[verify][geometric]") {
+  for (const char* text : {"p cnf 1 2\n1 0\n-1 0\n", "p cnf 3 6\n1 2 0\n2 3 0\n-1 -2 0\n-2 -3 0\n1 3 0\n-1 -3 0\n"}) {
+    const auto f = crp::mpsat::parse(text, "unsat");
+    const v::GeoCheck c = v::check_geometric(f, options(3));
+    INFO(text << c.message);
+    REQUIRE(c.outcome == v::Outcome::pass);
+    CHECK(!c.sat);
+    CHECK(c.opt > c.threshold + c.unsat_gap);
+    CHECK(c.stray_grasps == 0);
+  }
+}
+
+TEST_CASE("geometric: Fig. 4, Lemma 1's plan in the scene passes the independent checker", "[verify][geometric]") {
+  const auto f = crp::mpsat::parse(kFig4, "fig4");
+  const red::Reduced r0 = red::reduce(f);
+  const red::SceneBuild sb = red::build_scene(r0);
+  const red::Reduced r = v::reduce_like_scene(f, r0.params, sb);
+  const crp::geo::SceneProblem sp(crp::geo::parse_scene(sb.scene, "fig4 scene"));
+  // x1 = x4 = true, x2 = x3 = x5 = false satisfies Fig. 4's five clauses.
+  const std::vector<bool> a{false, true, false, false, true, false};
+  REQUIRE(red::satisfies(f, a));
+  const crp::Result fr = v::scene_forward_plan(sp, r, a);
+  CHECK(fr.steps.size() == 37u);
+  CHECK(fr.cost <= sb.threshold);
+  CHECK(fr.cost >= sb.bound);
+  const auto plan = v::scene_plan_json(sp, fr, "reduction-forward");
+  crp::scene_check::Options co;
+  co.rrt_iterations = 1500;
+  const auto rep = crp::scene_check::check(sb.scene.dump(), plan.dump(), co);
+  INFO(rep.message);
+  CHECK(rep.ok);
+  CHECK(rep.replay_total == Approx(fr.cost).epsilon(1e-9));
+  const auto d = v::decode_scene_plan(r, plan, "forward plan");
+  CHECK(d.assignment == a);
+  CHECK(d.exactly_one);
+  // The abstraction check along the plan: no move the reading lacks that
+  // would be cheaper than the reading's way of doing the same trip.
+  std::vector<crp::ObjectSet> states;
+  crp::ObjectSet R(sp.num_objects());
+  for (const auto& s : fr.steps) {
+    states.push_back(R);
+    R.add(s.object);
+  }
+  const auto ab = v::compare_abstraction(sp, r, states);
+  CHECK(ab.states == 37u);
+  CHECK(ab.moves > 0);
+  CHECK(ab.scene_only_undominated == 0);
+  CHECK(ab.max_deviation < sb.small_bound);
+}
+
+TEST_CASE("geometric: Fig. 4 exact optimum in the scene (slow)", "[.slow][verify][geometric]") {
+  const auto f = crp::mpsat::parse(kFig4, "fig4");
+  auto o = options(3);
+  o.limits.max_expansions = 5'000'000;
+  const v::GeoCheck c = v::check_geometric(f, o);
+  INFO(c.message);
+  REQUIRE(c.outcome == v::Outcome::pass);
+  CHECK(c.sat);
+  CHECK(c.opt <= c.threshold);
+}
+
+TEST_CASE("geometric: the scene with two exits is refused with a usage error", "[verify][geometric]") {
+  // Corollary 1's bent construction is not built in geometry yet
+  // (docs/reduction.md); asking for it must fail loudly, not silently.
+  const auto f = crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n", "xor2");
+  CHECK_THROWS_AS(v::check_geometric(f, options(2)), crp::UsageError);
+}
+
+#endif
