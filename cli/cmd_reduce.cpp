@@ -34,6 +34,8 @@ struct ReduceArgs {
   std::string decode_plan;
   std::string scene_out;       // --scene: the gadgets in geometry (crp-scene v1)
   double robot_radius = 30.0;  // --robot-radius: scales the scene's layout
+  std::vector<double> window;  // --window x0,y0,x1,y1: a picture-sized part of the scene
+  std::string window_out;
 };
 
 void write_text(const std::string& path, const std::string& text) {
@@ -132,11 +134,16 @@ int run_reduce(const ReduceArgs& a) {
   if (a.abstract_out.empty() && a.scene_out.empty()) throw UsageError("reduce: give --abstract OUT.json, --scene OUT.json or both");
   reduction::SceneBuild sb;
   std::string scene_plan_text;
+  nlohmann::json window_json;
   if (!a.scene_out.empty()) {
     reduction::SceneParams sp;
     sp.exits = a.exits;
     sp.robot_radius = a.robot_radius;
     sb = reduction::build_scene(r, sp);
+    if (!a.window_out.empty()) {
+      if (a.window.size() != 4) throw UsageError("--window needs x0,y0,x1,y1");
+      window_json = reduction::scene_window(sb.scene, a.window[0], a.window[1], a.window[2], a.window[3]);
+    }
     if (!a.plan_for.empty()) {
       // Lemma 1's plan in the scene: the abstract plan's order and exits,
       // every step evaluated by the scene oracle (grasp, base, paths).
@@ -155,6 +162,7 @@ int run_reduce(const ReduceArgs& a) {
   if (!a.scene_out.empty()) {
     sb.scene["name"] = inst.name;
     write_text(a.scene_out, sb.scene.dump(1) + "\n");
+    if (!a.window_out.empty()) write_text(a.window_out, window_json.dump(1) + "\n");
   }
   if (!a.svg_out.empty()) reduction::render(r, a.svg_out);
   if (!a.png_out.empty()) reduction::render(r, a.png_out);
@@ -220,6 +228,8 @@ const Registrar reg([](CLI::App& root, int* exit_code) {
   c->add_flag("--no-extras", a->no_extras, "omit the post-cap options the geometry allows beyond the reading");
   c->add_option("--abstract", a->abstract_out, "output crp-abstract instance (JSON)");
   c->add_option("--scene", a->scene_out, "output the gadgets as a crp-scene v1, to scale (docs/reduction.md)");
+  c->add_option("--window", a->window, "with --scene and --window-out: x0,y0,x1,y1 of a part of the scene to draw")->delimiter(',');
+  c->add_option("--window-out", a->window_out, "where --window writes that part (a crp-scene for crp render)");
   c->add_option("--robot-radius", a->robot_radius, "robot radius of the scene (default 30); the layout scales with it");
   c->add_option("--svg", a->svg_out, "draw the gadget layout (after Fig. 6) as SVG");
   c->add_option("--png", a->png_out, "draw the gadget layout as PNG");

@@ -492,7 +492,8 @@ json Layout::build(double scale, SceneBuild& out) {
                         {"finger_depth", 14.0 * S},
                         {"column", QC * S},
                         {"row", QR * S},
-                        {"piece_thickness_min", (std::min(QC, QR) - GAP) * S},
+                        // thinnest part that is not a tab: the arms of a C cell
+                        {"piece_thickness_min", std::min({(QR - 2 * NOTCH) / 2 - GAP, CAPT - GAP, 2 * XC - GAP, QC - TAB_L - 2 * GAP}) * S},
                         {"tab", {TAB_L * S, (TAB_T - GAP) * S}},
                         {"gap", GAP * S},
                         {"hall_height", Hh_ * S},
@@ -554,5 +555,107 @@ SceneBuild build_scene(const Reduced& r, const SceneParams& p) {
 }
 
 nlohmann::json reduce_scene(const Reduced& r, const SceneParams& p) { return build_scene(r, p).scene; }
+
+// ------------------------------------------------------------ windows ---
+namespace {
+
+bool inside_poly(const std::vector<Pt>& P, double x, double y) {
+  bool in = false;
+  for (std::size_t i = 0, j = P.size() - 1; i < P.size(); j = i++)
+    if ((P[i].y > y) != (P[j].y > y) && x < (P[j].x - P[i].x) * (y - P[i].y) / (P[j].y - P[i].y) + P[i].x) in = !in;
+  return in;
+}
+
+// The parts of a rectilinear polygon inside [x0, x1] x [y0, y1], each as
+// the rectangles of its cells (one entry per connected part).
+std::vector<std::vector<Rect>> clip_parts(const std::vector<Pt>& P, double x0, double y0, double x1, double y1) {
+  std::vector<double> xs{x0, x1}, ys{y0, y1};
+  for (const Pt& p : P) {
+    if (p.x > x0 && p.x < x1) xs.push_back(p.x);
+    if (p.y > y0 && p.y < y1) ys.push_back(p.y);
+  }
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+  const int X = static_cast<int>(xs.size()) - 1, Y = static_cast<int>(ys.size()) - 1;
+  std::vector<int> comp(static_cast<std::size_t>(X) * Y, -2);
+  for (int i = 0; i < X; ++i)
+    for (int j = 0; j < Y; ++j)
+      if (inside_poly(P, (xs[i] + xs[i + 1]) / 2, (ys[j] + ys[j + 1]) / 2)) comp[i * Y + j] = -1;
+  std::vector<std::vector<Rect>> parts;
+  for (int i = 0; i < X; ++i)
+    for (int j = 0; j < Y; ++j) {
+      if (comp[i * Y + j] != -1) continue;
+      const int id = static_cast<int>(parts.size());
+      parts.emplace_back();
+      std::vector<std::pair<int, int>> stack{{i, j}};
+      comp[i * Y + j] = id;
+      while (!stack.empty()) {
+        auto [a, b] = stack.back();
+        stack.pop_back();
+        parts[id].push_back({xs[a], ys[b], xs[a + 1], ys[b + 1]});
+        const int da[4] = {1, -1, 0, 0}, db[4] = {0, 0, 1, -1};
+        for (int d = 0; d < 4; ++d) {
+          const int u = a + da[d], v = b + db[d];
+          if (u < 0 || v < 0 || u >= X || v >= Y || comp[u * Y + v] != -1) continue;
+          comp[u * Y + v] = id;
+          stack.push_back({u, v});
+        }
+      }
+    }
+  return parts;
+}
+
+std::vector<Pt> pts_of(const json& poly) {
+  std::vector<Pt> P;
+  for (const auto& v : poly) P.push_back({v[0].get<double>(), v[1].get<double>()});
+  return P;
+}
+
+}  // namespace
+
+nlohmann::json scene_window(const nlohmann::json& scene, double x0, double y0, double x1, double y1) {
+  if (!(x1 > x0 && y1 > y0)) throw UsageError("scene window: need x0 < x1 and y0 < y1");
+  json out = scene;
+  out["workspace"] = poly_json({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+  auto clip_list = [&](const json& list, bool objects) {
+    json res = json::array();
+    for (const auto& o : list) {
+      const auto parts = clip_parts(pts_of(o["polygon"]), x0, y0, x1, y1);
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        json c = o;
+        c["polygon"] = poly_json(outline(parts[k], o.value("name", std::string("piece"))));
+        if (k > 0) c["name"] = o.value("name", std::string("piece")) + " (part " + std::to_string(k + 1) + ")";
+        if (objects || k > 0 || o.contains("name")) res.push_back(c);
+      }
+    }
+    return res;
+  };
+  out["objects"] = clip_list(scene["objects"], true);
+  out["obstacles"] = clip_list(scene.value("obstacles", json::array()), false);
+  // Exits on the window's edges (clipped to it); the start must survive.
+  json ex = json::array();
+  for (const auto& e : scene["exits"]) {
+    Pt a{e["from"][0].get<double>(), e["from"][1].get<double>()}, b{e["to"][0].get<double>(), e["to"][1].get<double>()};
+    const bool horiz = a.y == b.y, on = horiz ? (a.y == y0 || a.y == y1) : (a.x == x0 || a.x == x1);
+    if (!on) continue;
+    auto cl = [](double v, double lo, double hi) { return std::max(lo, std::min(hi, v)); };
+    Pt ca = horiz ? Pt{cl(a.x, x0, x1), a.y} : Pt{a.x, cl(a.y, y0, y1)};
+    Pt cb = horiz ? Pt{cl(b.x, x0, x1), b.y} : Pt{b.x, cl(b.y, y0, y1)};
+    if (std::hypot(cb.x - ca.x, cb.y - ca.y) < 100) continue;
+    json c = e;
+    c["from"] = {ca.x, ca.y};
+    c["to"] = {cb.x, cb.y};
+    ex.push_back(c);
+  }
+  if (ex.empty()) throw UsageError("scene window: no exit lies on the window's edges");
+  out["exits"] = ex;
+  out["start"] = ex[0]["name"];
+  out.erase("exit_travel");
+  out["meta"]["window"] = {x0, y0, x1, y1};
+  out["meta"]["note"] = "a window of the gadget scene, for pictures; costs in it are not the scene's";
+  return out;
+}
 
 }  // namespace crp::reduction

@@ -142,4 +142,9 @@ struct SceneBuild {
 SceneBuild build_scene(const Reduced& r, const SceneParams& p = {});
 nlohmann::json reduce_scene(const Reduced& r, const SceneParams& p = {});
 
+// The part of a gadget scene inside [x0, x1] x [y0, y1] as a scene of its
+// own (pieces clipped, split into parts where the window cuts them), for
+// pictures: the whole scene is far wider than high (w2 >> w1).
+nlohmann::json scene_window(const nlohmann::json& scene, double x0, double y0, double x1, double y1);
+
 }  // namespace crp::reduction
