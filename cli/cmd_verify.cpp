@@ -118,9 +118,6 @@ int run_verify(const VerifyArgs& a) {
   }
   if (items.empty()) throw UsageError("verify reduction: no formulas (give FILES, --random N or --exhaustive)");
 
-  if (a.geometric && std::find(exit_modes.begin(), exit_modes.end(), 2) != exit_modes.end())
-    throw UsageError("verify reduction --geometric: the two-exit scene (Corollary 1) is not built yet "
-                     "(docs/reduction.md); use --exits 3");
   if (a.geometric) {
     verify::GeoOptions g;
     g.params = base.params;

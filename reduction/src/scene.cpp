@@ -156,11 +156,20 @@ class Layout {
   int rows_ = 1;
   std::vector<Shape> shapes_;
   std::vector<Rect> obstacles_;
+  std::vector<std::vector<Pt>> poly_obstacles_;  // non-rectangular ones (the folded wall)
   struct Tab {
     int object;
     double x0, x1, yc;   // tab footprint along x (before the inset), centre line
-    bool from_top;       // base pose above (outer hall) instead of below (hall)
+    bool from_top;       // base pose above instead of below
+    bool outer = false;  // the cap's outer handle
+    bool sideways = false;  // grasp axis horizontal: base pose `reach` to the left (folded outer handle)
+    double y0 = 0, y1 = 0;  // sideways: the tab's extent in y
   };
+  // Two exits (Corollary 1): the right half turned 180 degrees about the
+  // block's top centre, purples and cap bent round the middle.
+  double yp_ = 0, xW2_ = 0, xR2_ = 0, Xw0_ = 0, Xcb_ = 0, island_x_ = 0;
+  std::pair<double, double> island_y_{0, 0};
+  void fold(int n, const std::vector<int>& prow_of);
   std::vector<Tab> tabs_;
 
   // Bottom of a row; row -1 is the cap's strip (CAPT high), rows 0.. are QR high.
@@ -196,6 +205,90 @@ class Layout {
     add(k, R(s, std::min(un, ub), std::max(un, ub), c - NOTCH, c + NOTCH));
   }
 };
+
+void Layout::fold(int n, const std::vector<int>& prow_of) {
+  const Reduced& r = r_;
+  yp_ = Ytop_;
+  auto rot = [&](Rect q) { return Rect{-q.x1, 2 * yp_ - q.y1, -q.x0, 2 * yp_ - q.y0}; };
+  auto mirror_rect = [&](const Rect& q) { return q.x0 >= 0 ? rot(q) : q; };
+  // Purple bends: P_n innermost (nearest the fold's middle).
+  std::vector<double> bx(n + 1, 0);
+  for (int i = 1; i <= n; ++i) bx[i] = 10 + (n - i) * 70.0;
+  Xcb_ = n > 0 ? bx[1] + 60 + 10 : 10;
+  Xw0_ = Xcb_ + CAPT + 1;
+  // Everything that lies on one side: the right side turns over.
+  for (int k = 0; k < static_cast<int>(shapes_.size()); ++k) {
+    if (k == r.cap) continue;
+    const Role ro = r.pieces[k].role;
+    std::vector<Rect> out;
+    for (const Rect& q : shapes_[k].rects) {
+      if (ro == Role::purple && q.x0 < 0 && q.x1 > 0) continue;  // the crossing strip: rebuilt below
+      if (q.x0 < 0 && q.x1 > 0) throw std::logic_error("scene fold: a piece crosses the middle");
+      out.push_back(mirror_rect(q));
+    }
+    shapes_[k].rects = out;
+  }
+  for (int i = 1; i <= n; ++i) {
+    const int P = r.purple[i];
+    const double y0 = yrow(prow_of[i]), y1 = y0 + QR;
+    shapes_[P].rects.push_back({-nu(3), y0, bx[i] + 60, y1});
+    shapes_[P].rects.push_back({-nu(3), 2 * yp_ - y1, bx[i] + 60, 2 * yp_ - y0});
+    shapes_[P].rects.push_back({bx[i], y0, bx[i] + 60, 2 * yp_ - y0});
+  }
+  // The cap: strips under both blocks, bent round the purples, doors at the
+  // far left of both halls, the inner handle at row 0, the spine across the
+  // purples' bends at the fold's middle, and the outer handle on it.
+  std::vector<Rect> cap;
+  const double xl = -(ud_ + DOOR);
+  cap.push_back({xl, Y0_, Xcb_ + CAPT, Y0_ + CAPT});
+  cap.push_back({xl, 2 * yp_ - Y0_ - CAPT, Xcb_ + CAPT, 2 * yp_ - Y0_});
+  cap.push_back({Xcb_, Y0_, Xcb_ + CAPT, 2 * yp_ - Y0_});
+  cap.push_back({xl, 0, -ud_, Y0_ + CAPT});
+  cap.push_back({xl, 2 * yp_ - Y0_ - CAPT, -ud_, 2 * yp_});
+  cap.push_back({-XC, Y0_ + CAPT, XC, yrow(1)});  // riser of the inner handle
+  cap.push_back({-XC - TAB_L, yc(0) - TAB_T / 2, -XC, yc(0) + TAB_T / 2});  // the inner handle
+  cap.push_back({-XC - TAB_L - 40, yp_ - 27, Xcb_ + CAPT, yp_ + 27});  // spine
+  shapes_[r.cap].rects = cap;
+  // tabs: keep the inner one (row 0, left); turn the right side's; replace the outer one.
+  std::vector<Tab> tabs;
+  for (Tab t : tabs_) {
+    if (t.outer) continue;
+    if (t.x0 >= 0) {
+      const Rect q = rot({t.x0, t.yc, t.x1, t.yc});
+      t.x0 = q.x0, t.x1 = q.x1, t.yc = q.y0;
+      t.from_top = !t.from_top;
+    }
+    tabs.push_back(t);
+  }
+  {
+    const double tx0 = -XC - TAB_L, tx1 = tx0 + TAB_T, ty0 = yp_ + 27, ty1 = ty0 + TAB_L;
+    shapes_[r.cap].rects.push_back({tx0, ty0, tx1, ty1});
+    Tab t{r.cap, tx0, tx1, (ty0 + ty1) / 2, false, true, true, ty0, ty1};
+    tabs.push_back(t);
+    // The other base pose of the outer handle (reach to the right) must not
+    // stand in M's column: a static block there.
+    island_x_ = (tx0 + tx1) / 2 + R_;
+    island_y_ = {ty0 - 150, ty1 + 150};
+  }
+  tabs_ = tabs;
+  // Obstacles: the wall over the hall bends round with the cap; the rest turns over.
+  std::vector<Rect> obs;
+  for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+    const Rect& q = obstacles_[k];
+    if (k == 0) continue;  // the straight wall over the hall
+    if (q.x0 < 0 && q.x1 > 0 && k + 1 < obstacles_.size()) throw std::logic_error("scene fold: an obstacle crosses the middle");
+    obs.push_back(mirror_rect(q));
+  }
+  if (island_x_ > Xw0_ + WALL) obs.push_back({island_x_ - 150, island_y_.first, island_x_ + 150, island_y_.second});
+  obstacles_ = obs;
+  poly_obstacles_.push_back(outline({{-ud_ + 1, Hh_, Xw0_ + WALL, Y0_ - 1},
+                                     {-ud_ + 1, 2 * yp_ - Y0_ + 1, Xw0_ + WALL, 2 * yp_ - Hh_},
+                                     {Xw0_, Hh_, Xw0_ + WALL, 2 * yp_ - Hh_}},
+                                    "the bent wall"));
+  // Wide side columns, so that legs from S and M are straight or nearly.
+  xW2_ = -(ud_ + DOOR + yp_ / 2);
+  xR2_ = Xw0_ + WALL + yp_ / 2;
+}
 
 json Layout::build(double scale, SceneBuild& out) {
   const Reduced& r = r_;
@@ -262,13 +355,15 @@ json Layout::build(double scale, SceneBuild& out) {
   {
     const double c = yo_;
     add(cap, {-XC - TAB_L, c - TAB_T / 2, -XC, c + TAB_T / 2});
-    tabs_.push_back({cap, -XC - TAB_L, -XC, c, true});
+    tabs_.push_back({cap, -XC - TAB_L, -XC, c, true, true});
   }
 
   // ---- variable gadgets (Fig. 5(a)) and connections' inner ends ----
+  std::vector<int> prow_of(n + 1, 0);
   for (int i = 1; i <= n; ++i) {
     const int P = r.purple[i];
     const int prow = base[i] + 2 + 2 * Kb[i], grow = prow - 1, cheap = base[i];
+    prow_of[i] = prow;
     add(P, {-nu(3), yrow(prow), nu(3), yrow(prow) + QR});
     for (int s : {-1, 1}) {
       const int G = s < 0 ? r.green[i] : r.orange[i];
@@ -349,12 +444,18 @@ json Layout::build(double scale, SceneBuild& out) {
     // longer than the way round outside plus any local trip, as in the
     // reading, where only travel outside joins the exits' neighbourhoods
     // (docs/reduction.md). Two walls each, over and under.
-    for (int c = 1; c <= CHICANES; ++c) {
-      const double u = w1_ + w2 * c / (CHICANES + 1.0);
+    // Folded (two exits), the ways round outside grow by the stack's height
+    // twice over, so more chicanes are needed.
+    const double per = 2 * (Hh_ - CHICANE_GAP) - 1000;
+    const int nch = E_ == 3 ? CHICANES : static_cast<int>(std::ceil(4 * Ytop_ / per)) + 1;
+    for (int c = 1; c <= nch; ++c) {
+      const double u = w1_ + w2 * c / (nch + 1.0);
       obstacles_.push_back(R(s, u, u + 100, 1, Hh_ - CHICANE_GAP));
       obstacles_.push_back(R(s, u + 400, u + 500, CHICANE_GAP, Hh_ - 1));
     }
   }
+
+  if (E_ == 2) fold(n, prow_of);
 
   // ---- the scene ----
   const double S = scale;
@@ -366,23 +467,34 @@ json Layout::build(double scale, SceneBuild& out) {
   scene["format"] = "crp-scene";
   scene["version"] = 1;
   scene["name"] = "crp-reduction-gadgets";
-  const double xE = -xW_;
-  scene["workspace"] = poly_json(sp({{xW_, 0}, {xE, 0}, {xE, Ytop_}, {xW_, Ytop_}}));
+  const double xE = E_ == 3 ? -xW_ : xR2_;
+  const double xW = E_ == 3 ? xW_ : xW2_;
+  const double ytop = E_ == 3 ? Ytop_ : 2 * yp_;
+  scene["workspace"] = poly_json(sp({{xW, 0}, {xE, 0}, {xE, ytop}, {xW, ytop}}));
   json obs = json::array();
   for (std::size_t k = 0; k < obstacles_.size(); ++k) {
     const Rect& o = obstacles_[k];
     obs.push_back({{"name", "wall" + std::to_string(k)}, {"polygon", poly_json(sp({{o.x0, o.y0}, {o.x1, o.y0}, {o.x1, o.y1}, {o.x0, o.y1}}))}});
   }
+  for (std::size_t k = 0; k < poly_obstacles_.size(); ++k)
+    obs.push_back({{"name", "wall-bent" + std::to_string(k)}, {"polygon", poly_json(sp(poly_obstacles_[k]))}});
   scene["obstacles"] = obs;
   json ex = json::array();
-  // M opens under the whole middle zone for the same reason.
-  const double mid_half = nu(6) + TAB_L;
-  ex.push_back({{"name", "M"}, {"from", {-mid_half * S, 0.0}}, {"to", {mid_half * S, 0.0}}});
-  // The side exits open over the hall's whole height (less a margin), so
-  // that every leg from them into the hall is one straight segment.
-  const double side_half = Hh_ / 2 - 10;
-  ex.push_back({{"name", E_ == 3 ? "L" : "S"}, {"from", {xW_ * S, (yL_ + side_half) * S}}, {"to", {xW_ * S, (yL_ - side_half) * S}}});
-  if (E_ == 3) ex.push_back({{"name", "R"}, {"from", {xE * S, (yL_ - side_half) * S}}, {"to", {xE * S, (yL_ + side_half) * S}}});
+  if (E_ == 3) {
+    // M opens under the whole middle zone for the same reason.
+    const double mid_half = nu(6) + TAB_L;
+    ex.push_back({{"name", "M"}, {"from", {-mid_half * S, 0.0}}, {"to", {mid_half * S, 0.0}}});
+    // The side exits open over the hall's whole height (less a margin), so
+    // that every leg from them into the hall is one straight segment.
+    const double side_half = Hh_ / 2 - 10;
+    ex.push_back({{"name", "L"}, {"from", {xW_ * S, (yL_ + side_half) * S}}, {"to", {xW_ * S, (yL_ - side_half) * S}}});
+    ex.push_back({{"name", "R"}, {"from", {xE * S, (yL_ - side_half) * S}}, {"to", {xE * S, (yL_ + side_half) * S}}});
+  } else {
+    // M on the right edge, S on the left, both at the fold's middle height.
+    const double h = yp_ / 2;
+    ex.push_back({{"name", "M"}, {"from", {xE * S, (yp_ - h) * S}}, {"to", {xE * S, (yp_ + h) * S}}});
+    ex.push_back({{"name", "S"}, {"from", {xW * S, (yp_ + h) * S}}, {"to", {xW * S, (yp_ - h) * S}}});
+  }
   scene["exits"] = ex;
   scene["start"] = "M";
   scene["robot"] = {{"radius", 30.0 * S}};
@@ -401,6 +513,21 @@ json Layout::build(double scale, SceneBuild& out) {
   // ---- the threshold (upper bound on Lemma 1's plan, any model) ----
   const double r1 = rho_ + 0.5;
   auto ub = [&](int exit, const Tab& t) {
+    if (E_ == 2) {
+      // Folded: exit -> a corner point K in the exit's convex column -> the
+      // base pose in a convex hall (docs/reduction.md).
+      const double ex_x = exit == 0 ? xR2_ - r1 : xW2_ + r1;
+      if (t.sideways) {
+        const double bx = (t.x0 + t.x1) / 2 - R_;
+        return 2 * (r1 + std::hypot(bx - ex_x, std::max(std::fabs(t.y0 - yp_), std::fabs(t.y1 - yp_))));
+      }
+      const double by = t.from_top ? t.yc + R_ : t.yc - R_;
+      const bool top = by > yp_;
+      const double Ky = top ? 2 * yp_ - Hh_ / 2 : Hh_ / 2;
+      const double Kx = exit == 0 ? Xw0_ + WALL + r1 : -(ud_ + DOOR + r1);
+      const double dx = std::max(std::fabs(t.x0 + 14 - Kx), std::fabs(t.x1 - 14 - Kx));
+      return 2 * (r1 + std::hypot(Kx - ex_x, Ky - yp_) + std::hypot(dx, by - Ky));
+    }
     const double bx = (t.x0 + t.x1) / 2, by = t.from_top ? t.yc + R_ : t.yc - R_;
     // Straight segments inside the convex hall (docs/reduction.md): from the
     // exit midpoint r1 into the room, then straight to the base pose.
@@ -431,7 +558,7 @@ json Layout::build(double scale, SceneBuild& out) {
       if (pred(*t)) best = std::max(best, ub(exit, *t));
     return best;
   };
-  auto near_tab = [&](const Tab& t) { return std::fabs((t.x0 + t.x1) / 2) < W_ / 2 && !t.from_top; };
+  auto near_tab = [&](const Tab& t) { return std::fabs((t.x0 + t.x1) / 2) < W_ / 2 && !t.outer; };
   auto far_tab = [&](const Tab& t) { return std::fabs((t.x0 + t.x1) / 2) >= W_ / 2; };
   auto w1_tab = [&](const Tab& t) { return std::fabs(std::fabs((t.x0 + t.x1) / 2) - w1_) < 2 * QC; };
   auto local_tab = [&](const Tab& t) { return near_tab(t) && !w1_tab(t); };
@@ -452,7 +579,7 @@ json Layout::build(double scale, SceneBuild& out) {
   }
   T += max_ub(cap, Mx, local_tab);
   // Exit travel of the tour (derived: the walk along the boundary).
-  const double WL = -xW_ + yL_;
+  const double WL = E_ == 3 ? -xW_ + yL_ : 2 * yp_ + (xR2_ - xW2_);
   T += E_ == 3 ? 4 * WL : 2 * WL;
 
   const double B = E_ == 3 ? (2.0 * n + 4) * w1_ + 4 * w2 : (2.0 * n + 2) * w1_ + 2 * w2;
@@ -506,8 +633,10 @@ json Layout::build(double scale, SceneBuild& out) {
   meta["objects"] = ometa;
   json handles = json::array();
   for (const Tab& t : tabs_)
-    handles.push_back({{"object", r.instance.objects[t.object].name}, {"x", {t.x0 * S, t.x1 * S}}, {"y", t.yc * S},
-                       {"base", t.from_top ? "above" : "below"}});
+    handles.push_back({{"object", r.instance.objects[t.object].name},
+                       {"x", {t.x0 * S, t.x1 * S}},
+                       {"y", t.sideways ? json{t.y0 * S, t.y1 * S} : json{t.yc * S, t.yc * S}},
+                       {"base", t.sideways ? "left" : t.from_top ? "above" : "below"}});
   meta["handles"] = handles;
   scene["meta"] = meta;
   return scene;
@@ -521,7 +650,6 @@ SceneBuild build_scene(const Reduced& r, const SceneParams& p) {
   if (!(std::isfinite(p.robot_radius) && p.robot_radius > 0))
     throw UsageError("reduce --scene: --robot-radius must be a positive number");
   if (!std::isfinite(p.w1) || p.w1 < 0) throw UsageError("reduce --scene: --scene-w1 must be a positive number");
-  if (exits == 2) throw UsageError("reduce --scene: the two-exit (Corollary 1) scene is not built yet; use --exits 3");
   const double scale = p.robot_radius / 30.0;
   // The small terms do not depend on w1; measure them once, then choose w1
   // so that they stay below w1 (the UNSAT gap is 2 w1 minus them).

@@ -130,3 +130,19 @@ TEST_CASE("scene: an empty normalised formula gives the cap and the two grays", 
   CHECK(sb.scene["meta"]["vars"] == 0);
   CHECK(sb.unsat_gap > 0);
 }
+
+TEST_CASE("scene: two exits fold the right half over the left; one exit S", "[reduction][scene]") {
+  const red::SceneBuild sb = fig4_scene(2);
+  const auto& s = sb.scene;
+  REQUIRE(s["exits"].size() == 2u);
+  CHECK(s["exits"][0]["name"] == "M");
+  CHECK(s["exits"][1]["name"] == "S");
+  CHECK(s["objects"].size() == 37u);
+  CHECK(s["meta"]["exits"] == 2);
+  // Folded: every piece lies left of the bends (x < a few hundred units).
+  for (const auto& o : s["objects"])
+    for (const auto& v : o["polygon"]) CHECK(v[0].get<double>() < 1000);
+  CHECK(sb.bound == Approx(12 * sb.w1 + 2 * sb.w2));  // (2n + 2) w1 + 2 w2, n = 5
+  CHECK(sb.threshold > sb.bound);
+  CHECK(sb.unsat_gap > 0);
+}

@@ -118,11 +118,51 @@ TEST_CASE("geometric: Fig. 4 exact optimum in the scene (slow)", "[.slow][verify
   CHECK(c.opt <= c.threshold);
 }
 
-TEST_CASE("geometric: the scene with two exits is refused with a usage error", "[verify][geometric]") {
-  // Corollary 1's bent construction is not built in geometry yet
-  // (docs/reduction.md); asking for it must fail loudly, not silently.
+TEST_CASE("geometric: two exits (the fold of Corollary 1), exact replay", "[verify][geometric]") {
+  // The scene checker replays every claimed path with its own geometry;
+  // RRT* re-planning is off here, see the next test.
+  for (const char* text : {"p cnf 2 2\n1 2 0\n-1 -2 0\n", "p cnf 1 2\n1 0\n-1 0\n"}) {
+    const auto f = crp::mpsat::parse(text, "two exits");
+    auto o = options(2);
+    o.replay.replan = false;
+    const v::GeoCheck c = v::check_geometric(f, o);
+    INFO(text << c.message);
+    REQUIRE(c.outcome == v::Outcome::pass);
+    CHECK(c.exits == 2);
+    CHECK(c.stray_grasps == 0);
+    CHECK(c.abstraction.scene_only_undominated == 0);
+    if (c.sat) {
+      CHECK(c.opt <= c.threshold);
+      CHECK(c.models_checked == 2);
+      CHECK(c.forward_max_replay <= c.threshold);
+    } else {
+      CHECK(c.opt > c.threshold + c.unsat_gap);
+    }
+  }
+}
+
+TEST_CASE("geometric: two exits, RRT* finds no path round the bent wall (a finding)", "[verify][geometric]") {
+  // Legs from M run down a side column and round the corner of the bent
+  // wall into a hall w1 long; the checker's RRT* samples the whole room and
+  // does not find them (docs/reduction.md). Kept as a test of what happens.
   const auto f = crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n", "xor2");
-  CHECK_THROWS_AS(v::check_geometric(f, options(2)), crp::UsageError);
+  red::Params p;
+  p.exits = 2;
+  const red::Reduced r0 = red::reduce(f, p);
+  const red::SceneBuild sb = red::build_scene(r0);
+  const red::Reduced r = v::reduce_like_scene(f, r0.params, sb);
+  const crp::geo::SceneProblem sp(crp::geo::parse_scene(sb.scene, "xor2 two exits"));
+  const crp::Result fr = v::scene_forward_plan(sp, r, {false, false, true});
+  CHECK(fr.cost <= sb.threshold);
+  const auto plan = v::scene_plan_json(sp, fr, "reduction-forward").dump();
+  crp::scene_check::Options co;
+  co.replan = false;
+  CHECK(crp::scene_check::check(sb.scene.dump(), plan, co).ok);
+  co.replan = true;
+  co.rrt_iterations = 1500;
+  const auto rep = crp::scene_check::check(sb.scene.dump(), plan, co);
+  CHECK_FALSE(rep.ok);
+  CHECK(rep.message.find("RRT* found no path") != std::string::npos);
 }
 
 #endif

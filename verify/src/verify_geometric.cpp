@@ -218,7 +218,8 @@ GeoCheck check_geometric(const mpsat::Formula& f, const GeoOptions& opt) {
       bool on = false;
       for (const json& h : sb.scene["meta"]["handles"])
         if (h["object"] == sp.object_name(k) && g.centre.x >= h["x"][0].get<double>() - 1e-6 &&
-            g.centre.x <= h["x"][1].get<double>() + 1e-6 && std::fabs(g.centre.y - h["y"].get<double>()) < 1e-3)
+            g.centre.x <= h["x"][1].get<double>() + 1e-6 && g.centre.y >= h["y"][0].get<double>() - 1e-3 &&
+            g.centre.y <= h["y"][1].get<double>() + 1e-3)
           on = true;
       if (!on && c.stray_grasps++ == 0)
         c.stray_example = sp.object_name(k) + " at (" + num(g.centre.x) + ", " + num(g.centre.y) + ")";
