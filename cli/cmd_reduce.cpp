@@ -11,6 +11,7 @@
 #include <crp/reduction.hpp>
 #include <crp/sat.hpp>
 #include <crp/solver.hpp>
+#include <crp/verify_geometric.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +34,10 @@ struct ReduceArgs {
   std::string svg_out, png_out;
   std::string plan_for, plan_out;
   std::string decode_plan;
+  std::string scene_out;       // --scene: the gadgets in geometry (crp-scene v1)
+  double robot_radius = 30.0;  // --robot-radius: scales the scene's layout
+  std::vector<double> window;  // --window x0,y0,x1,y1: a picture-sized part of the scene
+  std::string window_out;
 };
 
 reduction::Params params_from(const ReduceArgs& a) {
@@ -120,11 +125,40 @@ int run_reduce(const ReduceArgs& a) {
   std::vector<Step> plan;
   if (!a.plan_for.empty()) plan = reduction::forward_plan(r, parse_assignment(a.plan_for, f));
   std::vector<Step> decoded_plan;
-  if (!a.decode_plan.empty()) decoded_plan = read_plan_steps(a.decode_plan, r);
+  if (!a.decode_plan.empty()) decoded_plan = read_plan_steps(a.decode_plan, r);  // objects by name: abstract or scene plans
+  if (a.abstract_out.empty() && a.scene_out.empty()) throw UsageError("reduce: give --abstract OUT.json, --scene OUT.json or both");
+  reduction::SceneBuild sb;
+  std::string scene_plan_text;
+  nlohmann::json window_json;
+  if (!a.scene_out.empty()) {
+    reduction::SceneParams sp;
+    sp.exits = a.exits;
+    sp.robot_radius = a.robot_radius;
+    sb = reduction::build_scene(r, sp);
+    if (!a.window_out.empty()) {
+      if (a.window.size() != 4) throw UsageError("--window needs x0,y0,x1,y1");
+      window_json = reduction::scene_window(sb.scene, a.window[0], a.window[1], a.window[2], a.window[3]);
+    }
+    if (!a.plan_for.empty()) {
+      // Lemma 1's plan in the scene: the abstract plan's order and exits,
+      // every step evaluated by the scene oracle (grasp, base, paths).
+      const reduction::Reduced rg = verify::reduce_like_scene(f, p, sb);
+      const geo::SceneProblem prob(geo::parse_scene(sb.scene, a.scene_out));
+      const Result fr = verify::scene_forward_plan(prob, rg, parse_assignment(a.plan_for, f));
+      auto pj = verify::scene_plan_json(prob, fr, "reduction-forward");
+      pj["threshold"] = sb.threshold;
+      scene_plan_text = pj.dump(1) + "\n";
+    }
+  }
   // Everything was computed; now write.
   Instance inst = r.instance;
   inst.name = a.file.substr(a.file.find_last_of('/') == std::string::npos ? 0 : a.file.find_last_of('/') + 1);
-  write_output(a.abstract_out, instance_to_json(inst).dump(1) + "\n");
+  if (!a.abstract_out.empty()) write_output(a.abstract_out, instance_to_json(inst).dump(1) + "\n");
+  if (!a.scene_out.empty()) {
+    sb.scene["name"] = inst.name;
+    write_output(a.scene_out, sb.scene.dump(1) + "\n");
+    if (!a.window_out.empty()) write_output(a.window_out, window_json.dump(1) + "\n");
+  }
   for (const std::string* out : {&a.svg_out, &a.png_out})
     if (!out->empty()) write_rendered(*out, [&](const std::string& tmp) { reduction::render(r, tmp); });
   for (const auto& w : r.warnings) std::cerr << "crp reduce: warning: " << w << "\n";
@@ -136,8 +170,20 @@ int run_reduce(const ReduceArgs& a) {
   for (const auto& e : r.instance.meta["eliminated"])
     std::cout << "eliminated x" << e["var"].get<int>() << " (" << e["why"].get<std::string>() << ", set "
               << (e["value"].get<bool>() ? "true" : "false") << ")\n";
-  std::cout << "wrote " << a.abstract_out << "\n";
-  if (!a.plan_for.empty()) {
+  if (!a.abstract_out.empty()) std::cout << "wrote " << a.abstract_out << "\n";
+  if (!a.scene_out.empty())
+    std::cout << "scene: w1=" << sb.w1 << " w2=" << sb.w2 << " reach=" << sb.reach << " bound=" << sb.bound
+              << " T_geo=" << sb.threshold << " (small terms " << sb.small_bound << ") unsat_gap=" << sb.unsat_gap
+              << "\nwrote " << a.scene_out << "\n";
+  if (!a.plan_for.empty() && !scene_plan_text.empty()) {
+    const double cost = nlohmann::json::parse(scene_plan_text)["cost"].get<double>();
+    if (a.plan_out.empty()) std::cout << scene_plan_text;
+    else {
+      write_output(a.plan_out, scene_plan_text);
+      std::cout << "forward plan in the scene: cost " << cost << " <= T_geo " << sb.threshold << ", wrote " << a.plan_out
+                << "\n";
+    }
+  } else if (!a.plan_for.empty()) {
     std::string text = reduction::plan_json_text(r, plan, "reduction-forward");
     {
       auto j = nlohmann::json::parse(text);
@@ -156,8 +202,9 @@ int run_reduce(const ReduceArgs& a) {
     double cost = 0;
     for (const Step& s : decoded_plan) cost += s.cost;
     const bool ok = reduction::satisfies(f, d.assignment);
-    std::cout << "decoded " << a.decode_plan << " (cost " << fmt::general(cost) << (cost <= r.threshold ? " <= " : " > ")
-              << "T): " << model_line(d.assignment) << (ok ? " satisfies" : " does NOT satisfy") << " the formula"
+    const double T = a.scene_out.empty() ? r.threshold : sb.threshold;
+    std::cout << "decoded " << a.decode_plan << " (cost " << fmt::general(cost) << (cost <= T ? " <= " : " > ")
+              << (a.scene_out.empty() ? "T): " : "T_geo): ") << model_line(d.assignment) << (ok ? " satisfies" : " does NOT satisfy") << " the formula"
               << (d.exactly_one ? "" : " (some variable had both or neither literal object before the cap)") << "\n";
   }
   return kExitOk;
@@ -176,10 +223,14 @@ void add_reduce(CLI::App& root, int* exit_code) {
   c->add_option("--construction", a->construction, "normalised (default: pure-literal elimination) or paper (raw reading)");
   c->add_option("--gray", a->gray, "gray objects wait for the 'lowest' clause of their side (default) or 'all'");
   c->add_flag("--no-extras", a->no_extras, "omit the post-cap options the geometry allows beyond the reading");
-  c->add_option("--abstract", a->abstract_out, "output crp-abstract instance (JSON)")->required();
+  c->add_option("--abstract", a->abstract_out, "output crp-abstract instance (JSON)");
+  c->add_option("--scene", a->scene_out, "output the gadgets as a crp-scene v1, to scale (docs/reduction.md)");
+  c->add_option("--window", a->window, "with --scene and --window-out: x0,y0,x1,y1 of a part of the scene to draw")->delimiter(',');
+  c->add_option("--window-out", a->window_out, "where --window writes that part (a crp-scene for crp render)");
+  c->add_option("--robot-radius", a->robot_radius, "robot radius of the scene (default 30); the layout scales with it");
   c->add_option("--svg", a->svg_out, "draw the gadget layout (after Fig. 6) as SVG");
   c->add_option("--png", a->png_out, "draw the gadget layout as PNG");
-  c->add_option("--plan-for", a->plan_for, "assignment '1 -2 3 ...' or 'sat': write Lemma 1's plan for it");
+  c->add_option("--plan-for", a->plan_for, "assignment '1 -2 3 ...' or 'sat': write Lemma 1's plan for it (in the scene with --scene)");
   c->add_option("--plan", a->plan_out, "where --plan-for writes the crp-plan (default stdout)");
   c->add_option("--decode", a->decode_plan, "a crp-plan for this instance: print the assignment it encodes");
   c->callback([a, exit_code] { *exit_code = run_reduce(*a); });

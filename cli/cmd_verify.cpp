@@ -73,6 +73,9 @@ void add_verify(CLI::App& root, int* exit_code) {
   c->add_option("--models", a->models, "forward certificates for at most this many models (default 64)");
   c->add_option("--max-states", a->max_states, "exact solver's stored-state cap (default 5e6)");
   c->add_option("--max-expansions", a->max_expansions, "exact solver's expansion budget (default none)");
+  c->add_flag("--geometric", a->geometric, "check the gadgets built as a scene with the motion/grasp pipeline");
+  c->add_option("--rrt-iterations", a->rrt_iterations,
+                "--geometric: RRT* iterations per leg of the replay checker (default 3000; 0: exact replay only)");
   c->callback([a, exit_code] { *exit_code = run_verify(*a); });
 }
 

@@ -4,7 +4,8 @@
 add_library(crp_reduction STATIC
   src/layout.hpp
   src/reduce.cpp
-  src/render.cpp)
+  src/render.cpp
+  src/scene.cpp)
 target_include_directories(crp_reduction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(crp_reduction PUBLIC crp_model crp_mpsat PRIVATE PkgConfig::CAIRO)

@@ -28,8 +28,10 @@ target_link_libraries(crp_scene_check PUBLIC crp_common
 
 add_library(crp_verify STATIC
   reduction/src/verify_campaign.cpp
+  reduction/src/verify_geometric.cpp
   reduction/src/verify_planspace.cpp
   reduction/src/verify_reduction.cpp)
 target_include_directories(crp_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reduction/include)
-target_link_libraries(crp_verify PUBLIC crp_reduction crp_sequencing crp_mpsat
+# verify_geometric.hpp speaks of scenes and scene-check options: public.
+target_link_libraries(crp_verify PUBLIC crp_reduction crp_sequencing crp_mpsat crp_geometry crp_scene_check
   PRIVATE crp_sat crp_check nlohmann_json::nlohmann_json)

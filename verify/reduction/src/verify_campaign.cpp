@@ -7,6 +7,7 @@
 #include <crp/error.hpp>
 #include <crp/format.hpp>
 #include <crp/verify.hpp>
+#include <crp/verify_geometric.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -200,6 +201,29 @@ std::string report(const CampaignSpec& a, std::size_t formulas, std::size_t chec
   return rep.dump(1) + "\n";
 }
 
+// `--geometric`: the same formulas through the gadget scenes and the
+// motion/grasp pipeline (verify_geometric.hpp).
+CampaignResult geometric_campaign(const CampaignSpec& a, const CampaignIO& io, const Options& base,
+                                  const std::vector<int>& exit_modes, const std::vector<Item>& items) {
+  GeoOptions g;
+  g.params = base.params;
+  g.solver = a.solver;
+  g.forward_max_models = a.models == 64 ? 4 : a.models;  // the scene checker replays each: 4 by default
+  g.seed = a.seed;
+  g.replay.seed = static_cast<std::uint32_t>(a.seed);
+  g.replay.replan = a.rrt_iterations > 0;
+  if (a.rrt_iterations > 0) g.replay.rrt_iterations = a.rrt_iterations;
+  g.limits = base.limits;
+  std::vector<GeoItem> gi;
+  for (const Item& it : items) gi.push_back({it.source, it.f});
+  const GeoRun run = run_geometric(gi, exit_modes, g, !a.no_shrink, a.cex_dir, io.log);
+  CampaignResult r;
+  r.summary = run.summary;
+  r.report_json = run.report;
+  r.passed = run.fail == 0 && run.unknown == 0;
+  return r;
+}
+
 }  // namespace
 
 CampaignResult run_campaign(const CampaignSpec& a, const CampaignIO& io) {
@@ -207,6 +231,7 @@ CampaignResult run_campaign(const CampaignSpec& a, const CampaignIO& io) {
   std::vector<int> exit_modes;
   const Options base = options_from(a, &exit_modes);
   const std::vector<Item> items = gather(a);
+  if (a.geometric) return geometric_campaign(a, io, base, exit_modes, items);
   const std::size_t total = items.size() * exit_modes.size();
   CampaignIO out = io;
   out.progress = io.progress && total > 1;

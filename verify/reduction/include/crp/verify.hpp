@@ -108,6 +108,8 @@ struct CampaignSpec {
   int models = 64;
   std::uint64_t max_states = 5'000'000;
   std::uint64_t max_expansions = 0;              // 0: no budget
+  bool geometric = false;                        // the gadgets as a scene (docs/reduction.md), run_geometric
+  unsigned rrt_iterations = 3000;                // geometric: RRT* iterations per leg; 0 = exact replay only
 };
 
 // Where the campaign talks: `log` gets one FAIL block per failure and, when
