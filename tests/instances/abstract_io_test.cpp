@@ -1,5 +1,5 @@
 // Tests of the crp-abstract v1 reader (shared spec crp-abstract.md, "crp-abstract,
-// version 1"; docs/formats.md): every bad-input case of issue 2 is rejected with
+// version 1"; docs/formats.md): every bad-input case of the spec is rejected with
 // one InputError naming the rule and the JSON path; valid files round-trip
 // through instance_to_json with unknown fields, per-object extras and meta
 // carried through; large instances (256 objects) load.
