@@ -18,5 +18,5 @@ case "$TARGET" in
 esac
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1:suppressions=$SRC/tests/sanitize/ubsan.supp}
-"$BUILD/tests/fuzz/fuzz_$TARGET" -seed=1 -runs="$RUNS" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+"$BUILD/bin/fuzz_$TARGET" -seed=1 -runs="$RUNS" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
   -artifact_prefix="$FINDINGS/" "$@" "$CORPUS"
