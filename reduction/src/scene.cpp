@@ -170,7 +170,28 @@ class Layout {
   double yp_ = 0, xW2_ = 0, xR2_ = 0, Xw0_ = 0, Xcb_ = 0, island_x_ = 0;
   std::pair<double, double> island_y_{0, 0};
   void fold(int n, const std::vector<int>& prow_of);
+  void fold_walls();
   std::vector<Tab> tabs_;
+
+  // The reduced instance's pieces, indexed (index_pieces) and the rows of the
+  // variable bands (dimensions, variable_gadgets).
+  mpsat::Embedding emb_;
+  std::vector<int> enc_of_clause_;
+  std::map<std::pair<int, int>, int> conn_;  // (encoded var, encoded clause) -> object
+  std::vector<int> clause_obj_;
+  int gray_[2] = {-1, -1};
+  std::vector<int> base_, Kb_, prow_of_;
+  void index_pieces();
+  void dimensions();
+  void cap_piece();
+  void variable_gadgets();
+  void connection(int i, int s, int G, int cheap, int j, int c);
+  void clause_gadgets();
+  void walls();
+  void scene_frame(double S, json& scene) const;
+  double trip_bound(int exit, const Tab& t) const;
+  void threshold(double S, SceneBuild& out) const;
+  json meta(double S, const SceneBuild& out, const json& ometa) const;
 
   // Bottom of a row; row -1 is the cap's strip (CAPT high), rows 0.. are QR high.
   double yrow(int row) const { return row < 0 ? Y0_ : Y0_ + CAPT + QR * row; }
@@ -271,6 +292,14 @@ void Layout::fold(int n, const std::vector<int>& prow_of) {
     island_y_ = {ty0 - 150, ty1 + 150};
   }
   tabs_ = tabs;
+  fold_walls();
+}
+
+// Two exits: the obstacles folded; the wall over the hall bends round with
+// the cap, and the wide side columns.
+void Layout::fold_walls() {
+  auto rot = [&](Rect q) { return Rect{-q.x1, 2 * yp_ - q.y1, -q.x0, 2 * yp_ - q.y0}; };
+  auto mirror_rect = [&](const Rect& q) { return q.x0 >= 0 ? rot(q) : q; };
   // Obstacles: the wall over the hall bends round with the cap; the rest turns over.
   std::vector<Rect> obs;
   for (std::size_t k = 0; k < obstacles_.size(); ++k) {
@@ -290,41 +319,40 @@ void Layout::fold(int n, const std::vector<int>& prow_of) {
   xR2_ = Xw0_ + WALL + yp_ / 2;
 }
 
-json Layout::build(double scale, SceneBuild& out) {
+// Indexes the reduced instance's pieces: the planar embedding, the
+// connection of each (encoded variable, encoded clause), clause and gray objects.
+void Layout::index_pieces() {
   const Reduced& r = r_;
   const int n = r.n, m = r.m;
   const int K = static_cast<int>(r.instance.objects.size());
-  shapes_.assign(K, {});
-  // w2 keeps the abstract instance's ratio w2 / w1 (default 4 (n + 2)).
-  W_ = w1_ + w1_ * r.params.w2 / r.params.w1;
-  const double w2 = W_ - w1_;
-  rho_ = 30.0 / std::cos(std::acos(-1.0) / 16);
-
-  mpsat::Embedding emb;
-  if (n > 0) emb = mpsat::embed(r.encoded);
-  std::vector<int> enc_of_var(r.input.num_vars + 1, 0), enc_of_clause(r.input.clauses.size(), -1);
+  if (n > 0) emb_ = mpsat::embed(r.encoded);
+  std::vector<int> enc_of_var(r.input.num_vars + 1, 0);
+  enc_of_clause_.assign(r.input.clauses.size(), -1);
   for (int i = 1; i <= n; ++i) enc_of_var[r.var_of[i]] = i;
-  for (int j = 0; j < m; ++j) enc_of_clause[r.clause_of[j]] = j;
-  std::map<std::pair<int, int>, int> conn;  // (encoded var, encoded clause) -> object
-  std::vector<int> clause_obj(m, -1);
-  int gray[2] = {-1, -1};
+  for (int j = 0; j < m; ++j) enc_of_clause_[r.clause_of[j]] = j;
+  clause_obj_.assign(m, -1);
   for (int k = 0; k < K; ++k) {
     const Piece& p = r.pieces[k];
-    if (p.role == Role::lime || p.role == Role::yellow) conn[{enc_of_var[p.var], enc_of_clause[p.clause]}] = k;
-    if (p.role == Role::clause) clause_obj[enc_of_clause[p.clause]] = k;
-    if (p.role == Role::gray_left) gray[0] = k;
-    if (p.role == Role::gray_right) gray[1] = k;
+    if (p.role == Role::lime || p.role == Role::yellow) conn_[{enc_of_var[p.var], enc_of_clause_[p.clause]}] = k;
+    if (p.role == Role::clause) clause_obj_[enc_of_clause_[p.clause]] = k;
+    if (p.role == Role::gray_left) gray_[0] = k;
+    if (p.role == Role::gray_right) gray_[1] = k;
   }
+}
 
+// Rows and the vertical and horizontal sizes (hall, reach, block, doors).
+void Layout::dimensions() {
+  const int n = r_.n, m = r_.m;
   // Rows: -1 cap row, 0 grays and clause extensions, then one band per
   // variable (x1 lowest, as in Fig. 6): cheap row, two rows per connection
   // (legs in the embedding's order, bottom-up), G/O row, P row.
-  std::vector<int> base(n + 2, 1), Kb(n + 1, 0);
+  base_.assign(n + 2, 1);
+  Kb_.assign(n + 1, 0);
   int row = 1;
   for (int i = 1; i <= n; ++i) {
-    base[i] = row;
-    Kb[i] = static_cast<int>(std::max(emb.pos_legs[i].size(), emb.neg_legs[i].size()));
-    row += 3 + 2 * Kb[i];
+    base_[i] = row;
+    Kb_[i] = static_cast<int>(std::max(emb_.pos_legs[i].size(), emb_.neg_legs[i].size()));
+    row += 3 + 2 * Kb_[i];
   }
   rows_ = row;  // rows 0 .. rows_-1
   // Vertical sizes: every tab centre yc(row) must put its base pose
@@ -334,7 +362,6 @@ json Layout::build(double scale, SceneBuild& out) {
   Y0_ = Hh_ + WALL;
   R_ = yc(0) - (rho_ + BASE_MARGIN + 20);
   const double y_max = yc(rows_ - 1);
-  const double block_top = yrow(rows_);
   F_ = y_max + R_ + 2 * rho_ + 60;       // filler top: no block tab reaches above it
   yo_ = F_ + 80;                          // the cap's outer tab
   Ytop_ = yo_ + R_ + rho_ + 200;
@@ -342,12 +369,14 @@ json Layout::build(double scale, SceneBuild& out) {
 
   // Horizontal sizes.
   int maxh = 1;
-  for (int j = 0; j < m; ++j) maxh = std::max(maxh, emb.height[j]);
+  for (int j = 0; j < m; ++j) maxh = std::max(maxh, emb_.height[j]);
   ud_ = W_ + QC * (3 * maxh + 2) + 200;  // inner face of a door
   xW_ = -(ud_ + DOOR + LCOL);            // workspace's left edge
+}
 
-  // ---- the cap (level 0): doors, cap row, spine, inner and outer tabs ----
-  const int cap = r.cap;
+// §4.4 the cap (level 0): doors, cap row, spine, inner and outer tabs.
+void Layout::cap_piece() {
+  const int cap = r_.cap;
   add(cap, {-(ud_ + DOOR), yrow(-1), ud_ + DOOR, yrow(-1) + CAPT});
   for (int s : {-1, 1}) add(cap, R(s, ud_, ud_ + DOOR, 0, yrow(-1) + CAPT));
   add(cap, {-XC, yrow(-1), XC, yo_ + QR / 2});
@@ -357,17 +386,21 @@ json Layout::build(double scale, SceneBuild& out) {
     add(cap, {-XC - TAB_L, c - TAB_T / 2, -XC, c + TAB_T / 2});
     tabs_.push_back({cap, -XC - TAB_L, -XC, c, true, true});
   }
+}
 
-  // ---- variable gadgets (Fig. 5(a)) and connections' inner ends ----
-  std::vector<int> prow_of(n + 1, 0);
+// §4.2 variable gadgets (Fig. 5(a)) and the connections' inner ends.
+void Layout::variable_gadgets() {
+  const Reduced& r = r_;
+  const int n = r.n;
+  prow_of_.assign(n + 1, 0);
   for (int i = 1; i <= n; ++i) {
     const int P = r.purple[i];
-    const int prow = base[i] + 2 + 2 * Kb[i], grow = prow - 1, cheap = base[i];
-    prow_of[i] = prow;
+    const int prow = base_[i] + 2 + 2 * Kb_[i], grow = prow - 1, cheap = base_[i];
+    prow_of_[i] = prow;
     add(P, {-nu(3), yrow(prow), nu(3), yrow(prow) + QR});
     for (int s : {-1, 1}) {
       const int G = s < 0 ? r.green[i] : r.orange[i];
-      const auto& legs = s < 0 ? emb.pos_legs[i] : emb.neg_legs[i];
+      const auto& legs = s < 0 ? emb_.pos_legs[i] : emb_.neg_legs[i];
       const int k = static_cast<int>(legs.size());
       // P's handle on this side, exposed by G (or O).
       tab(P, s, prow, nu(3), +1);
@@ -380,37 +413,44 @@ json Layout::build(double scale, SceneBuild& out) {
       }
       row_cells(G, s, grow, nu(0), w1_);
       tab(G, s, grow, w1_, +1);  // the outer end, 2 w1 from M
-      for (int j = 0; j < k; ++j) {
-        const int c = legs[j];
-        const int l = conn.at({i, c});
-        const int lo = cheap + 1 + 2 * j;
-        // Connection body: two rows from N column 3 to its clause's bar.
-        const int bar = 3 * emb.height[c];
-        add(l, R(s, nu(3), cu(bar - 1), yrow(lo), yrow(lo) + 2 * QR));
-        tab(l, s, lo, nu(3), -1);          // inner end, under G
-        cshape(G, s, lo, nu(3), -1);
-        if (j == 0) {                      // the lowest connection covers G's lowest part
-          tab(G, s, cheap, nu(3), +1);
-          cshape(l, s, cheap, nu(3), +1);
-        }
-        // Outer end and the clause's handle for this connection (Fig. 5(b)).
-        const int B = clause_obj[c];
-        tab(l, s, lo, cu(bar - 1), +1);
-        cshape(B, s, lo, cu(bar - 1), +1);
-        tab(B, s, lo + 1, cu(bar), -1);
-        cshape(l, s, lo + 1, cu(bar), -1);
-      }
+      for (int j = 0; j < k; ++j) connection(i, s, G, cheap, j, legs[j]);
     }
   }
-  // Clause bars, and the extension of each side's lowest-placed clause down
-  // to its gray object (Section 4.4 (i)).
+}
+
+// Connection j of variable i's side s (leg to encoded clause c): its body,
+// its inner end under G, and its outer end with the clause's handle (Fig. 5(b)).
+void Layout::connection(int i, int s, int G, int cheap, int j, int c) {
+  const int l = conn_.at({i, c});
+  const int lo = cheap + 1 + 2 * j;
+  // Connection body: two rows from N column 3 to its clause's bar.
+  const int bar = 3 * emb_.height[c];
+  add(l, R(s, nu(3), cu(bar - 1), yrow(lo), yrow(lo) + 2 * QR));
+  tab(l, s, lo, nu(3), -1);          // inner end, under G
+  cshape(G, s, lo, nu(3), -1);
+  if (j == 0) {                      // the lowest connection covers G's lowest part
+    tab(G, s, cheap, nu(3), +1);
+    cshape(l, s, cheap, nu(3), +1);
+  }
+  // Outer end and the clause's handle for this connection (Fig. 5(b)).
+  const int B = clause_obj_[c];
+  tab(l, s, lo, cu(bar - 1), +1);
+  cshape(B, s, lo, cu(bar - 1), +1);
+  tab(B, s, lo + 1, cu(bar), -1);
+  cshape(l, s, lo + 1, cu(bar), -1);
+}
+
+// §4.3 clause bars, and the extension of each side's lowest-placed clause
+// down to its gray object (§4.4 (i)).
+void Layout::clause_gadgets() {
+  const int n = r_.n;
   for (int s : {-1, 1}) {
     int lowest = -1, lowest_row = 1 << 30;
     std::map<int, std::pair<int, int>> span;  // clause -> rows
     for (int i = 1; i <= n; ++i) {
-      const auto& legs = s < 0 ? emb.pos_legs[i] : emb.neg_legs[i];
+      const auto& legs = s < 0 ? emb_.pos_legs[i] : emb_.neg_legs[i];
       for (std::size_t j = 0; j < legs.size(); ++j) {
-        const int lo = base[i] + 1 + 2 * static_cast<int>(j);
+        const int lo = base_[i] + 1 + 2 * static_cast<int>(j);
         auto [it, fresh] = span.emplace(legs[j], std::pair{lo, lo + 1});
         if (!fresh) {
           it->second.first = std::min(it->second.first, lo);
@@ -420,21 +460,25 @@ json Layout::build(double scale, SceneBuild& out) {
       }
     }
     for (auto [c, rr] : span) {
-      const int bar = 3 * emb.height[c];
+      const int bar = 3 * emb_.height[c];
       const int from = c == lowest ? 0 : rr.first;
-      add(clause_obj[c], R(s, cu(bar), cu(bar + 1), yrow(from), yrow(rr.second) + QR));
+      add(clause_obj_[c], R(s, cu(bar), cu(bar + 1), yrow(from), yrow(rr.second) + QR));
     }
-    const int g = gray[s < 0 ? 0 : 1];
+    const int g = gray_[s < 0 ? 0 : 1];
     row_cells(g, s, 0, nu(1), nu(4));
     tab(g, s, 0, nu(4), +1);
     if (lowest >= 0) {
-      const int B = clause_obj[lowest];
+      const int B = clause_obj_[lowest];
       cshape(B, s, 0, nu(4), +1);
-      add(B, R(s, nu(5), cu(3 * emb.height[lowest] + 1), yrow(0), yrow(0) + QR));
+      add(B, R(s, nu(5), cu(3 * emb_.height[lowest] + 1), yrow(0), yrow(0) + QR));
     }
   }
+}
 
-  // ---- static obstacles: wall over the hall, block walls, filler ----
+// §4.4 static obstacles (Fig. 6): wall over the hall, block walls, filler, chicanes.
+void Layout::walls() {
+  const double w2 = W_ - w1_;
+  const double block_top = yrow(rows_);
   obstacles_.push_back({-ud_ + 1, Hh_, ud_ - 1, Y0_ - 1});
   for (int s : {-1, 1}) {
     obstacles_.push_back(R(s, ud_, ud_ + DOOR, yrow(0) + 1, F_));
@@ -454,19 +498,17 @@ json Layout::build(double scale, SceneBuild& out) {
       obstacles_.push_back(R(s, u + 400, u + 500, CHICANE_GAP, Hh_ - 1));
     }
   }
+}
 
-  if (E_ == 2) fold(n, prow_of);
+// Polygon P scaled by S.
+std::vector<Pt> scaled(std::vector<Pt> P, double S) {
+  for (Pt& p : P) p.x *= S, p.y *= S;
+  return P;
+}
 
-  // ---- the scene ----
-  const double S = scale;
-  auto sp = [&](std::vector<Pt> P) {
-    for (Pt& p : P) p.x *= S, p.y *= S;
-    return P;
-  };
-  json scene;
-  scene["format"] = "crp-scene";
-  scene["version"] = 1;
-  scene["name"] = "crp-reduction-gadgets";
+// The scene's workspace, walls, exits (§4.4: M, L, R; two exits: M, S), robot and gripper.
+void Layout::scene_frame(double S, json& scene) const {
+  auto sp = [&](std::vector<Pt> P) { return scaled(std::move(P), S); };
   const double xE = E_ == 3 ? -xW_ : xR2_;
   const double xW = E_ == 3 ? xW_ : xW2_;
   const double ytop = E_ == 3 ? Ytop_ : 2 * yp_;
@@ -499,45 +541,45 @@ json Layout::build(double scale, SceneBuild& out) {
   scene["start"] = "M";
   scene["robot"] = {{"radius", 30.0 * S}};
   scene["gripper"] = {{"max_opening", 40.0 * S}, {"finger", {{"width", 26.0 * S}, {"depth", 14.0 * S}}}, {"reach", R_ * S}};
-  json objs = json::array(), ometa = json::object();
-  for (int k = 0; k < K; ++k) {
-    const std::string& name = r.instance.objects[k].name;
-    const auto P = inset(outline(shapes_[k].rects, name), GAP / 2);
-    json o{{"name", name}, {"polygon", poly_json(sp(P))}};
-    if (k != cap) o["level"] = 1;
-    objs.push_back(o);
-    ometa[name] = r.instance.objects[k].extra;
-  }
-  scene["objects"] = objs;
+}
 
-  // ---- the threshold (upper bound on Lemma 1's plan, any model) ----
+// Upper bound on a round trip from `exit` to tab t's farthest base pose.
+double Layout::trip_bound(int exit, const Tab& t) const {
   const double r1 = rho_ + 0.5;
-  auto ub = [&](int exit, const Tab& t) {
-    if (E_ == 2) {
-      // Folded: exit -> a corner point K in the exit's convex column -> the
-      // base pose in a convex hall (docs/reduction.md).
-      const double ex_x = exit == 0 ? xR2_ - r1 : xW2_ + r1;
-      if (t.sideways) {
-        const double bx = (t.x0 + t.x1) / 2 - R_;
-        return 2 * (r1 + std::hypot(bx - ex_x, std::max(std::fabs(t.y0 - yp_), std::fabs(t.y1 - yp_))));
-      }
-      const double by = t.from_top ? t.yc + R_ : t.yc - R_;
-      const bool top = by > yp_;
-      const double Ky = top ? 2 * yp_ - Hh_ / 2 : Hh_ / 2;
-      const double Kx = exit == 0 ? Xw0_ + WALL + r1 : -(ud_ + DOOR + r1);
-      const double dx = std::max(std::fabs(t.x0 + 14 - Kx), std::fabs(t.x1 - 14 - Kx));
-      return 2 * (r1 + std::hypot(Kx - ex_x, Ky - yp_) + std::hypot(dx, by - Ky));
+  if (E_ == 2) {
+    // Folded: exit -> a corner point K in the exit's convex column -> the
+    // base pose in a convex hall (docs/reduction.md).
+    const double ex_x = exit == 0 ? xR2_ - r1 : xW2_ + r1;
+    if (t.sideways) {
+      const double bx = (t.x0 + t.x1) / 2 - R_;
+      return 2 * (r1 + std::hypot(bx - ex_x, std::max(std::fabs(t.y0 - yp_), std::fabs(t.y1 - yp_))));
     }
-    const double bx = (t.x0 + t.x1) / 2, by = t.from_top ? t.yc + R_ : t.yc - R_;
-    // Straight segments inside the convex hall (docs/reduction.md): from the
-    // exit midpoint r1 into the room, then straight to the base pose.
-    double ex_x = 0, ex_y = r1;
-    if (exit == 1) ex_x = xW_ + r1, ex_y = yL_;
-    if (exit == 2) ex_x = xE - r1, ex_y = yL_;
-    // base poses of one tab span its grasp positions; take the farthest.
-    const double dx = std::max(std::fabs(t.x0 + 14 - ex_x), std::fabs(t.x1 - 14 - ex_x));
-    return 2 * (r1 + std::hypot(dx, by - ex_y));
-  };
+    const double by = t.from_top ? t.yc + R_ : t.yc - R_;
+    const bool top = by > yp_;
+    const double Ky = top ? 2 * yp_ - Hh_ / 2 : Hh_ / 2;
+    const double Kx = exit == 0 ? Xw0_ + WALL + r1 : -(ud_ + DOOR + r1);
+    const double dx = std::max(std::fabs(t.x0 + 14 - Kx), std::fabs(t.x1 - 14 - Kx));
+    return 2 * (r1 + std::hypot(Kx - ex_x, Ky - yp_) + std::hypot(dx, by - Ky));
+  }
+  const double xE = -xW_;
+  const double by = t.from_top ? t.yc + R_ : t.yc - R_;
+  // Straight segments inside the convex hall (docs/reduction.md): from the
+  // exit midpoint r1 into the room, then straight to the base pose.
+  double ex_x = 0, ex_y = r1;
+  if (exit == 1) ex_x = xW_ + r1, ex_y = yL_;
+  if (exit == 2) ex_x = xE - r1, ex_y = yL_;
+  // base poses of one tab span its grasp positions; take the farthest.
+  const double dx = std::max(std::fabs(t.x0 + 14 - ex_x), std::fabs(t.x1 - 14 - ex_x));
+  return 2 * (r1 + std::hypot(dx, by - ex_y));
+}
+
+// The threshold (upper bound on Lemma 1's plan, any model), the bound and
+// the UNSAT gap, scaled into `out`.
+void Layout::threshold(double S, SceneBuild& out) const {
+  const Reduced& r = r_;
+  const int n = r.n;
+  const int K = static_cast<int>(r.instance.objects.size());
+  const double w2 = W_ - w1_;
   std::vector<std::vector<const Tab*>> tabs_of(K);
   for (const Tab& t : tabs_) tabs_of[t.object].push_back(&t);
   const int Mx = 0, Lx = 1, Rx = E_ == 3 ? 2 : 1;
@@ -547,15 +589,15 @@ json Layout::build(double scale, SceneBuild& out) {
     if (p.role == Role::yellow || p.role == Role::gray_right) return Rx;
     if (p.role == Role::clause) {
       // the clause's side: the side of its first connection
-      for (const auto& [key, obj] : conn)
-        if (key.second == enc_of_clause[p.clause]) return r.pieces[obj].role == Role::lime ? Lx : Rx;
+      for (const auto& [key, obj] : conn_)
+        if (key.second == enc_of_clause_[p.clause]) return r.pieces[obj].role == Role::lime ? Lx : Rx;
     }
     return Mx;
   };
   auto max_ub = [&](int k, int exit, auto pred) {
     double best = 0;
     for (const Tab* t : tabs_of[k])
-      if (pred(*t)) best = std::max(best, ub(exit, *t));
+      if (pred(*t)) best = std::max(best, trip_bound(exit, *t));
     return best;
   };
   auto near_tab = [&](const Tab& t) { return std::fabs((t.x0 + t.x1) / 2) < W_ / 2 && !t.outer; };
@@ -577,7 +619,7 @@ json Layout::build(double scale, SceneBuild& out) {
     else if (ro == Role::clause) T += max_ub(k, side_exit(k), far_tab);
     else if (ro == Role::gray_left || ro == Role::gray_right) T += max_ub(k, Mx, local_tab);
   }
-  T += max_ub(cap, Mx, local_tab);
+  T += max_ub(r.cap, Mx, local_tab);
   // Exit travel of the tour (derived: the walk along the boundary).
   const double WL = E_ == 3 ? -xW_ + yL_ : 2 * yp_ + (xR2_ - xW2_);
   T += E_ == 3 ? 4 * WL : 2 * WL;
@@ -591,15 +633,19 @@ json Layout::build(double scale, SceneBuild& out) {
   out.small_bound = (T - B) * S;
   out.unsat_gap = (B + gap_abs - T) * S;
   out.reach = R_ * S;
+}
 
+// The scene's meta: the claim, the measures of `out`, dimensions, objects' extras, handles.
+json Layout::meta(double S, const SceneBuild& out, const json& ometa) const {
+  const Reduced& r = r_;
   json meta;
   meta["generator"] = "crp reduce --scene (paper Section 4, Fig. 5-6, built to scale)";
   meta["formula"] = r.instance.meta.value("formula", "");
   meta["construction"] = r.instance.meta.value("construction", "normalised");
   meta["gray_rule"] = r.instance.meta.value("gray_rule", "lowest");
   meta["exits"] = E_;
-  meta["vars"] = n;
-  meta["clauses"] = m;
+  meta["vars"] = r.n;
+  meta["clauses"] = r.m;
   meta["input_vars"] = r.input.num_vars;
   meta["input_clauses"] = r.input.clauses.size();
   meta["eliminated"] = r.instance.meta.value("eliminated", json::array());
@@ -638,7 +684,43 @@ json Layout::build(double scale, SceneBuild& out) {
                        {"y", t.sideways ? json{t.y0 * S, t.y1 * S} : json{t.yc * S, t.yc * S}},
                        {"base", t.sideways ? "left" : t.from_top ? "above" : "below"}});
   meta["handles"] = handles;
-  scene["meta"] = meta;
+  return meta;
+}
+
+json Layout::build(double scale, SceneBuild& out) {
+  const Reduced& r = r_;
+  const int K = static_cast<int>(r.instance.objects.size());
+  shapes_.assign(K, {});
+  // w2 keeps the abstract instance's ratio w2 / w1 (default 4 (n + 2)).
+  W_ = w1_ + w1_ * r.params.w2 / r.params.w1;
+  rho_ = 30.0 / std::cos(std::acos(-1.0) / 16);
+  index_pieces();
+  dimensions();
+  cap_piece();
+  variable_gadgets();
+  clause_gadgets();
+  walls();
+  if (E_ == 2) fold(r.n, prow_of_);
+
+  // ---- the scene ----
+  const double S = scale;
+  json scene;
+  scene["format"] = "crp-scene";
+  scene["version"] = 1;
+  scene["name"] = "crp-reduction-gadgets";
+  scene_frame(S, scene);
+  json objs = json::array(), ometa = json::object();
+  for (int k = 0; k < K; ++k) {
+    const std::string& name = r.instance.objects[k].name;
+    const auto P = inset(outline(shapes_[k].rects, name), GAP / 2);
+    json o{{"name", name}, {"polygon", poly_json(scaled(P, S))}};
+    if (k != r.cap) o["level"] = 1;
+    objs.push_back(o);
+    ometa[name] = r.instance.objects[k].extra;
+  }
+  scene["objects"] = objs;
+  threshold(S, out);
+  scene["meta"] = meta(S, out, ometa);
   return scene;
 }
 
