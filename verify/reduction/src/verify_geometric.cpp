@@ -17,6 +17,7 @@
 #include <ostream>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <tuple>
@@ -170,21 +171,173 @@ reduction::Decoded decode_scene_plan(const Reduced& r, const nlohmann::json& pla
   return reduction::decode(r, steps);
 }
 
+namespace {
+
+// Where a stage of check_geometric stops the check (as check_formula's Stop).
+struct GeoStop {
+  Outcome outcome = Outcome::fail;
+  std::string claim, message;
+};
+using GeoVerdict = std::optional<GeoStop>;
+
+GeoVerdict geo_failed(const std::string& claim, const std::string& msg) { return GeoStop{Outcome::fail, claim, msg}; }
+
+// Claim "valid": the scene obeys the rules of `crp scene info`.
+GeoVerdict valid_scene(const reduction::SceneBuild& sb, geo::Scene& scene) {
+  try {
+    scene = geo::parse_scene(sb.scene, "gadget scene");
+  } catch (const InputError& e) {
+    return geo_failed("valid", e.what());
+  }
+  return std::nullopt;
+}
+
+// Grasp audit: the pipeline may grasp a piece only at its handles (§4.4).
+void audit_grasps(const geo::SceneProblem& sp, const json& scene, GeoCheck& c) {
+  for (int k = 0; k < sp.num_objects(); ++k)
+    for (const geo::Grasp& g : sp.grasps(k)) {
+      ++c.grasps;
+      bool on = false;
+      for (const json& h : scene["meta"]["handles"])
+        if (h["object"] == sp.object_name(k) && g.centre.x >= h["x"][0].get<double>() - 1e-6 &&
+            g.centre.x <= h["x"][1].get<double>() + 1e-6 && g.centre.y >= h["y"][0].get<double>() - 1e-3 &&
+            g.centre.y <= h["y"][1].get<double>() + 1e-3)
+          on = true;
+      if (!on && c.stray_grasps++ == 0)
+        c.stray_example = sp.object_name(k) + " at (" + num(g.centre.x) + ", " + num(g.centre.y) + ")";
+    }
+}
+
+// The states before each step of `steps`, appended to `states`.
+void add_prefixes(int objects, const std::vector<Step>& steps, std::vector<ObjectSet>& states) {
+  ObjectSet R(objects);
+  for (const Step& s : steps) {
+    states.push_back(R);
+    R.add(s.object);
+  }
+}
+
+// Claim "forward" (Lemma 1 in geometry): every model's plan is offered by
+// the scene, replayed by the independent checker, and costs at most T_geo.
+GeoVerdict forward_plans(const mpsat::Formula& f, const GeoOptions& opt, const geo::SceneProblem& sp, const Reduced& r,
+                         double T, double tol, GeoCheck& c, std::vector<ObjectSet>& states) {
+  const auto models = sat::all_models(f.num_vars, f.clauses, static_cast<std::size_t>(std::max(1, opt.forward_max_models)));
+  for (const auto& a : models) {
+    Result fr;
+    try {
+      fr = scene_forward_plan(sp, r, a);
+    } catch (const InputError& e) {
+      return geo_failed("forward", "model [" + assignment_text(a) + "]: " + e.what());
+    }
+    const json pj = scene_plan_json(sp, fr, "reduction-forward");
+    const auto rep = scene_check::check(c.scene_json, pj.dump(), opt.replay);
+    ++c.models_checked;
+    add_prefixes(sp.num_objects(), fr.steps, states);
+    c.forward_max_cost = std::max(c.forward_max_cost, fr.cost);
+    c.forward_max_replay = std::max(c.forward_max_replay, rep.replay_total);
+    if (!rep.ok) {
+      c.bad_plan_json = pj.dump(1);
+      return geo_failed("forward", "the scene checker rejects Lemma 1's plan of [" + assignment_text(a) + "]: " + rep.message);
+    }
+    if (fr.cost > T + tol || rep.replay_total > T + tol) {
+      c.bad_plan_json = pj.dump(1);
+      return geo_failed("forward", "Lemma 1's plan of [" + assignment_text(a) + "] costs " + num(fr.cost) + " (replayed " +
+                                       num(rep.replay_total) + ") > T_geo = " + num(T));
+    }
+  }
+  return std::nullopt;
+}
+
+// Random reachable states of the abstract instance (seeded), appended to `states`.
+void add_random_states(const GeoOptions& opt, const geo::SceneProblem& sp, const Reduced& r, int objects,
+                       std::vector<ObjectSet>& states) {
+  std::mt19937_64 rng(opt.seed * 0x9E3779B97F4A7C15ull + 17);
+  AbstractProblem ap(r.instance);
+  for (int w = 0; w < opt.random_states; ++w) {
+    ObjectSet R(sp.num_objects());
+    const int stop = static_cast<int>(rng() % static_cast<std::uint64_t>(std::max(1, objects)));
+    for (int t = 0; t < stop; ++t) {
+      std::vector<Move> mv;
+      ap.available(R, mv);
+      if (mv.empty()) break;
+      R.add(mv[rng() % mv.size()].object);
+    }
+    states.push_back(R);
+  }
+}
+
+// The exact optimum on the scene oracle into `res`; stops "unknown" when the solver stops early.
+GeoVerdict exact_optimum(const GeoOptions& opt, const geo::SceneProblem& sp, GeoCheck& c, Result& res) {
+  const SolverChoice ch = parse_solver_spec(opt.solver);
+  if (!ch.info->exact) throw UsageError("verify reduction --geometric: solver '" + opt.solver + "' is not exact");
+  RunOptions ro;
+  ro.seed = opt.seed;
+  ro.limits = opt.limits;
+  const auto ts = Clock::now();
+  res = solve(geo::ClusteredProblem(sp), ch, ro);  // astar proves groups through the wrap
+  c.solve_s = secs(ts);
+  c.expanded = res.expanded;
+  if (res.status != Status::optimal)
+    return GeoStop{Outcome::unknown, "",
+                   opt.solver + " on the scene stopped (" +
+                       (res.stop_reason.empty() ? std::string(status_name(res.status)) : res.stop_reason) + ") at " +
+                       std::to_string(res.expanded) + " expansions"};
+  return std::nullopt;
+}
+
+// Adds the abstraction check `more` (on the optimal plan's states) to `a`.
+void merge_abstraction(AbstractionReport& a, const AbstractionReport& more) {
+  a.states += more.states;
+  a.moves += more.moves;
+  if (more.max_deviation > a.max_deviation) a.max_deviation = more.max_deviation, a.max_deviation_move = more.max_deviation_move;
+  a.scene_only += more.scene_only;
+  a.abstract_only += more.abstract_only;
+  a.scene_only_undominated += more.scene_only_undominated;
+  a.abstract_only_undominated += more.abstract_only_undominated;
+  for (const auto& e : more.examples)
+    if (a.examples.size() < 60) a.examples.push_back(e);
+}
+
+// Claims "threshold", "gap" and "backward": Theorem 1 in geometry (§4.4),
+// and the optimal plan decodes to a model.
+GeoVerdict theorem1(const mpsat::Formula& f, const GeoOptions& opt, const geo::SceneProblem& sp, const Reduced& r,
+                    const reduction::SceneBuild& sb, const Result& res, double tol, GeoCheck& c) {
+  const double T = sb.threshold;
+  const bool within = c.opt <= T + tol;
+  auto bad_plan = [&] { c.bad_plan_json = scene_plan_json(sp, res, opt.solver).dump(1); };
+  if (within != c.sat) {
+    bad_plan();
+    return geo_failed("threshold", std::string("CryptoMiniSat says ") + (c.sat ? "SAT" : "UNSAT") + " but the scene's OPT = " +
+                                       num(c.opt) + (within ? " <= " : " > ") + "T_geo = " + num(T));
+  }
+  if (!c.sat && c.opt < T + sb.unsat_gap - tol) {
+    bad_plan();
+    return geo_failed("gap", "UNSAT and the scene's OPT = " + num(c.opt) + " < T_geo + unsat_gap = " + num(T + sb.unsat_gap));
+  }
+  if (within) {
+    const auto d = reduction::decode(r, res.steps);
+    c.decoded = assignment_text(d.assignment);
+    if (!reduction::satisfies(f, d.assignment)) {
+      bad_plan();
+      return geo_failed("backward", "the optimal scene plan (cost " + num(c.opt) + " <= T_geo) decodes to [" + c.decoded +
+                                        "], which does not satisfy the formula");
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 GeoCheck check_geometric(const mpsat::Formula& f, const GeoOptions& opt) {
   const auto t0 = Clock::now();
   GeoCheck c;
   c.exits = opt.params.exits;
   c.vars = f.num_vars;
   c.clauses = static_cast<int>(f.clauses.size());
-  auto done = [&]() -> GeoCheck& {
+  auto stop = [&](const GeoVerdict& v) -> GeoCheck& {
+    if (v) c.outcome = v->outcome, c.claim = v->claim, c.message = v->message;
     c.time_s = secs(t0);
     return c;
-  };
-  auto fail = [&](const std::string& claim, const std::string& msg) -> GeoCheck& {
-    c.outcome = Outcome::fail;
-    c.claim = claim;
-    c.message = msg;
-    return done();
   };
   const Reduced r0 = reduction::reduce(f, opt.params);
   reduction::SceneParams spp = opt.scene;
@@ -204,144 +357,33 @@ GeoCheck check_geometric(const mpsat::Formula& f, const GeoOptions& opt) {
   // 1. Valid scene (the rules of `crp scene info`), then the oracle.
   const auto tb = Clock::now();
   geo::Scene scene;
-  try {
-    scene = geo::parse_scene(sb.scene, "gadget scene");
-  } catch (const InputError& e) {
-    return fail("valid", e.what());
-  }
+  if (auto v = valid_scene(sb, scene)) return stop(v);
   geo::SceneProblem sp(scene);
   c.build_s = secs(tb);
-  // Grasp audit: the pipeline may grasp a piece only at its handles.
-  for (int k = 0; k < sp.num_objects(); ++k)
-    for (const geo::Grasp& g : sp.grasps(k)) {
-      ++c.grasps;
-      bool on = false;
-      for (const json& h : sb.scene["meta"]["handles"])
-        if (h["object"] == sp.object_name(k) && g.centre.x >= h["x"][0].get<double>() - 1e-6 &&
-            g.centre.x <= h["x"][1].get<double>() + 1e-6 && g.centre.y >= h["y"][0].get<double>() - 1e-3 &&
-            g.centre.y <= h["y"][1].get<double>() + 1e-3)
-          on = true;
-      if (!on && c.stray_grasps++ == 0)
-        c.stray_example = sp.object_name(k) + " at (" + num(g.centre.x) + ", " + num(g.centre.y) + ")";
-    }
+  audit_grasps(sp, sb.scene, c);
 
   // 2. Ground truth; Lemma 1's plans, replayed by the independent checker.
   const sat::Answer ans = sat::solve(f.num_vars, f.clauses);
   c.sat = ans.satisfiable;
   std::vector<ObjectSet> states;
-  auto prefixes = [&](const std::vector<Step>& steps) {
-    ObjectSet R(sp.num_objects());
-    for (const Step& s : steps) {
-      states.push_back(R);
-      R.add(s.object);
-    }
-  };
-  if (c.sat) {
-    const auto models = sat::all_models(f.num_vars, f.clauses, static_cast<std::size_t>(std::max(1, opt.forward_max_models)));
-    for (const auto& a : models) {
-      Result fr;
-      try {
-        fr = scene_forward_plan(sp, r, a);
-      } catch (const InputError& e) {
-        return fail("forward", "model [" + assignment_text(a) + "]: " + e.what());
-      }
-      const json pj = scene_plan_json(sp, fr, "reduction-forward");
-      const auto rep = scene_check::check(c.scene_json, pj.dump(), opt.replay);
-      ++c.models_checked;
-      prefixes(fr.steps);
-      c.forward_max_cost = std::max(c.forward_max_cost, fr.cost);
-      c.forward_max_replay = std::max(c.forward_max_replay, rep.replay_total);
-      if (!rep.ok) {
-        c.bad_plan_json = pj.dump(1);
-        return fail("forward", "the scene checker rejects Lemma 1's plan of [" + assignment_text(a) + "]: " + rep.message);
-      }
-      if (fr.cost > T + tol || rep.replay_total > T + tol) {
-        c.bad_plan_json = pj.dump(1);
-        return fail("forward", "Lemma 1's plan of [" + assignment_text(a) + "] costs " + num(fr.cost) + " (replayed " +
-                                   num(rep.replay_total) + ") > T_geo = " + num(T));
-      }
-    }
-  }
+  if (c.sat)
+    if (auto v = forward_plans(f, opt, sp, r, T, tol, c, states)) return stop(v);
 
   // 3. The abstraction check on the forward plans' states and random
   // reachable states of the abstract instance (seeded), before the search.
-  {
-    std::mt19937_64 rng(opt.seed * 0x9E3779B97F4A7C15ull + 17);
-    AbstractProblem ap(r.instance);
-    for (int w = 0; w < opt.random_states; ++w) {
-      ObjectSet R(sp.num_objects());
-      const int stop = static_cast<int>(rng() % static_cast<std::uint64_t>(std::max(1, c.objects)));
-      for (int t = 0; t < stop; ++t) {
-        std::vector<Move> mv;
-        ap.available(R, mv);
-        if (mv.empty()) break;
-        R.add(mv[rng() % mv.size()].object);
-      }
-      states.push_back(R);
-    }
-  }
+  add_random_states(opt, sp, r, c.objects, states);
   c.abstraction = compare_abstraction(sp, r, states);
 
   // 4. Exact optimum on the scene oracle.
-  const SolverChoice ch = parse_solver_spec(opt.solver);
-  if (!ch.info->exact) throw UsageError("verify reduction --geometric: solver '" + opt.solver + "' is not exact");
-  RunOptions ro;
-  ro.seed = opt.seed;
-  ro.limits = opt.limits;
-  const auto ts = Clock::now();
-  const Result res = solve(geo::ClusteredProblem(sp), ch, ro);  // astar proves groups through the wrap
-  c.solve_s = secs(ts);
-  c.expanded = res.expanded;
-  if (res.status != Status::optimal) {
-    c.outcome = Outcome::unknown;
-    c.message = opt.solver + " on the scene stopped (" +
-                (res.stop_reason.empty() ? std::string(status_name(res.status)) : res.stop_reason) + ") at " +
-                std::to_string(res.expanded) + " expansions";
-    return done();
-  }
+  Result res;
+  if (auto v = exact_optimum(opt, sp, c, res)) return stop(v);
   c.opt = res.cost;
-  {
-    std::vector<ObjectSet> along;
-    ObjectSet R(sp.num_objects());
-    for (const Step& s : res.steps) {
-      along.push_back(R);
-      R.add(s.object);
-    }
-    const AbstractionReport more = compare_abstraction(sp, r, along);
-    AbstractionReport& a = c.abstraction;
-    a.states += more.states;
-    a.moves += more.moves;
-    if (more.max_deviation > a.max_deviation) a.max_deviation = more.max_deviation, a.max_deviation_move = more.max_deviation_move;
-    a.scene_only += more.scene_only;
-    a.abstract_only += more.abstract_only;
-    a.scene_only_undominated += more.scene_only_undominated;
-    a.abstract_only_undominated += more.abstract_only_undominated;
-    for (const auto& e : more.examples)
-      if (a.examples.size() < 60) a.examples.push_back(e);
-  }
+  std::vector<ObjectSet> along;
+  add_prefixes(sp.num_objects(), res.steps, along);
+  merge_abstraction(c.abstraction, compare_abstraction(sp, r, along));
 
   // 5. Theorem 1 in geometry, and the backward map.
-  const bool within = c.opt <= T + tol;
-  auto bad_plan = [&] { c.bad_plan_json = scene_plan_json(sp, res, opt.solver).dump(1); };
-  if (within != c.sat) {
-    bad_plan();
-    return fail("threshold", std::string("CryptoMiniSat says ") + (c.sat ? "SAT" : "UNSAT") + " but the scene's OPT = " +
-                                 num(c.opt) + (within ? " <= " : " > ") + "T_geo = " + num(T));
-  }
-  if (!c.sat && c.opt < T + sb.unsat_gap - tol) {
-    bad_plan();
-    return fail("gap", "UNSAT and the scene's OPT = " + num(c.opt) + " < T_geo + unsat_gap = " + num(T + sb.unsat_gap));
-  }
-  if (within) {
-    const auto d = reduction::decode(r, res.steps);
-    c.decoded = assignment_text(d.assignment);
-    if (!reduction::satisfies(f, d.assignment)) {
-      bad_plan();
-      return fail("backward", "the optimal scene plan (cost " + num(c.opt) + " <= T_geo) decodes to [" + c.decoded +
-                                  "], which does not satisfy the formula");
-    }
-  }
-  return done();
+  return stop(theorem1(f, opt, sp, r, sb, res, tol, c));
 }
 
 // ------------------------------------------------------------- shrink ---
