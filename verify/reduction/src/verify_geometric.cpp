@@ -506,6 +506,29 @@ std::string geo_check_json(const GeoCheck& c) {
 }  // namespace crp::verify
 
 namespace crp::verify {
+namespace {
+
+// A failing check: shrunk (if asked), written to cex_dir as counterexample
+// number `index`; returns its entry in the report's failures.
+json record_failure(const GeoItem& it, int ex, const GeoOptions& opt, const GeoCheck& c, bool shrink,
+                    const std::string& cex_dir, std::size_t index, std::ostream* log) {
+  GeoShrunk s{it.f, c, 0};
+  if (shrink) s = shrink_geometric(it.f, opt, c.claim);
+  std::filesystem::create_directories(cex_dir);
+  const std::string stem = cex_dir + "/geo-cex-" + std::to_string(index) + "-e" + std::to_string(ex);
+  mpsat::Formula out = s.formula;
+  out.comments = {"crp verify reduction --geometric counterexample (" + std::to_string(ex) + " exits)",
+                  "claim " + s.check.claim + ": " + s.check.message, "from " + it.source};
+  std::ofstream(stem + ".cnf") << mpsat::to_dimacs(out);
+  std::ofstream(stem + ".scene.json") << s.check.scene_json << "\n";
+  if (!s.check.bad_plan_json.empty()) std::ofstream(stem + ".plan.json") << s.check.bad_plan_json << "\n";
+  if (log) *log << "  FAIL " << c.claim << ": shrunk after " << s.tests << " tests -> " << stem << ".cnf\n";
+  return {{"source", it.source}, {"exits", ex}, {"claim", c.claim}, {"message", c.message},
+          {"shrunk", {{"dimacs", mpsat::to_dimacs(s.formula)}, {"message", s.check.message},
+                      {"tests", s.tests}, {"files", stem + ".{cnf,scene.json,plan.json}"}}}};
+}
+
+}  // namespace
 
 GeoRun run_geometric(const std::vector<GeoItem>& items, const std::vector<int>& exits, const GeoOptions& base,
                      bool shrink, const std::string& cex_dir, std::ostream* log) {
@@ -542,20 +565,7 @@ GeoRun run_geometric(const std::vector<GeoItem>& items, const std::vector<int>& 
              << c.time_s << " s" << (c.message.empty() ? "" : " - " + c.message) << "\n";
       if (c.outcome != Outcome::fail) continue;
       ++run.fail;
-      GeoShrunk s{it.f, c, 0};
-      if (shrink) s = shrink_geometric(it.f, opt, c.claim);
-      std::filesystem::create_directories(cex_dir);
-      const std::string stem = cex_dir + "/geo-cex-" + std::to_string(failures.size()) + "-e" + std::to_string(ex);
-      mpsat::Formula out = s.formula;
-      out.comments = {"crp verify reduction --geometric counterexample (" + std::to_string(ex) + " exits)",
-                      "claim " + s.check.claim + ": " + s.check.message, "from " + it.source};
-      std::ofstream(stem + ".cnf") << mpsat::to_dimacs(out);
-      std::ofstream(stem + ".scene.json") << s.check.scene_json << "\n";
-      if (!s.check.bad_plan_json.empty()) std::ofstream(stem + ".plan.json") << s.check.bad_plan_json << "\n";
-      failures.push_back({{"source", it.source}, {"exits", ex}, {"claim", c.claim}, {"message", c.message},
-                          {"shrunk", {{"dimacs", mpsat::to_dimacs(s.formula)}, {"message", s.check.message},
-                                      {"tests", s.tests}, {"files", stem + ".{cnf,scene.json,plan.json}"}}}});
-      if (log) *log << "  FAIL " << c.claim << ": shrunk after " << s.tests << " tests -> " << stem << ".cnf\n";
+      failures.push_back(record_failure(it, ex, opt, c, shrink, cex_dir, failures.size(), log));
     }
   }
   const double secs_all = secs(t0);
