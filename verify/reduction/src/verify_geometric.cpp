@@ -388,71 +388,20 @@ GeoCheck check_geometric(const mpsat::Formula& f, const GeoOptions& opt) {
 
 // ------------------------------------------------------------- shrink ---
 
-namespace {
-
-bool valid_formula(const mpsat::Formula& f) {
-  try {
-    mpsat::validate(f);
-    return true;
-  } catch (const InputError&) {
-    return false;
-  }
-}
-
-mpsat::Formula drop_var(const mpsat::Formula& f, int v) {
-  mpsat::Formula g;
-  g.num_vars = f.num_vars - 1;
-  auto rn = [&](int x) { return x > v ? x - 1 : x; };
-  for (const auto& cl : f.clauses) {
-    std::vector<int> nc;
-    for (int l : cl)
-      if (std::abs(l) != v) nc.push_back(l > 0 ? rn(l) : -rn(-l));
-    if (!nc.empty()) g.clauses.push_back(nc);
-  }
-  std::vector<int> order = f.order;
-  if (order.empty())
-    for (int x = 1; x <= f.num_vars; ++x) order.push_back(x);
-  for (int x : order)
-    if (x != v) g.order.push_back(rn(x));
-  return g;
-}
-
-}  // namespace
-
 GeoShrunk shrink_geometric(const mpsat::Formula& f, const GeoOptions& opt, const std::string& claim, int max_tests) {
   GeoShrunk s;
   s.formula = f;
   s.formula.comments.clear();
   s.check = check_geometric(s.formula, opt);
-  auto attempt = [&](const mpsat::Formula& g) {
-    if (s.tests >= max_tests || !valid_formula(g)) return false;
-    ++s.tests;
-    GeoCheck c = check_geometric(g, opt);
-    if (c.outcome != Outcome::fail || c.claim != claim) return false;
-    s.formula = g;
-    s.check = std::move(c);
-    return true;
-  };
-  bool changed = true;
-  while (changed && s.tests < max_tests) {
-    changed = false;
-    for (std::size_t j = 0; j < s.formula.clauses.size(); ++j) {
-      mpsat::Formula g = s.formula;
-      g.clauses.erase(g.clauses.begin() + static_cast<long>(j));
-      if (attempt(g)) {
-        changed = true;
-        --j;
-      }
-    }
-    for (int v = s.formula.num_vars; v >= 1; --v)
-      if (v <= s.formula.num_vars && attempt(drop_var(s.formula, v))) changed = true;
-    for (std::size_t j = 0; j < s.formula.clauses.size(); ++j)
-      for (std::size_t l = 0; s.formula.clauses[j].size() > 1 && l < s.formula.clauses[j].size(); ++l) {
-        mpsat::Formula g = s.formula;
-        g.clauses[j].erase(g.clauses[j].begin() + static_cast<long>(l));
-        if (attempt(g)) changed = true;
-      }
-  }
+  s.formula = shrink_formula(
+      f,
+      [&](const mpsat::Formula& g) {
+        GeoCheck c = check_geometric(g, opt);
+        if (c.outcome != Outcome::fail || c.claim != claim) return false;
+        s.check = std::move(c);
+        return true;
+      },
+      max_tests, &s.tests);
   return s;
 }
 

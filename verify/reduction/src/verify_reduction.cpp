@@ -363,30 +363,28 @@ bool valid_formula(const mpsat::Formula& f) {
 
 }  // namespace
 
-Shrunk shrink(const mpsat::Formula& f, const Options& opt, const std::string& claim, int max_tests) {
-  Shrunk s;
-  s.formula = f;
-  s.formula.comments.clear();
-  s.check = check_formula(s.formula, opt);
+mpsat::Formula shrink_formula(const mpsat::Formula& f, const std::function<bool(const mpsat::Formula&)>& still_fails,
+                              int max_tests, int* tests) {
+  mpsat::Formula cur = f;
+  cur.comments.clear();
+  int used = 0;
   auto try_candidate = [&](const mpsat::Formula& g) {
-    if (s.tests >= max_tests || !valid_formula(g)) return false;
-    ++s.tests;
-    FormulaCheck c = check_formula(g, opt);
-    if (c.outcome != Outcome::fail || c.claim != claim) return false;
-    s.formula = g;
-    s.check = std::move(c);
+    if (used >= max_tests || !valid_formula(g)) return false;
+    ++used;
+    if (!still_fails(g)) return false;
+    cur = g;
     return true;
   };
   bool changed = true;
-  while (changed && s.tests < max_tests) {
+  while (changed && used < max_tests) {
     changed = false;
     // Clauses, by halving chunks (ddmin).
-    for (std::size_t chunk = std::max<std::size_t>(1, s.formula.clauses.size() / 2); chunk >= 1; chunk /= 2) {
+    for (std::size_t chunk = std::max<std::size_t>(1, cur.clauses.size() / 2); chunk >= 1; chunk /= 2) {
       bool again = true;
       while (again) {
         again = false;
-        for (std::size_t from = 0; from < s.formula.clauses.size(); from += chunk)
-          if (try_candidate(without_clauses(s.formula, from, chunk))) {
+        for (std::size_t from = 0; from < cur.clauses.size(); from += chunk)
+          if (try_candidate(without_clauses(cur, from, chunk))) {
             again = changed = true;
             break;
           }
@@ -394,18 +392,36 @@ Shrunk shrink(const mpsat::Formula& f, const Options& opt, const std::string& cl
       if (chunk == 1) break;
     }
     // Variables, with or without their clauses.
-    for (int v = s.formula.num_vars; v >= 1; --v)
+    for (int v = cur.num_vars; v >= 1; --v)
       for (bool drop : {true, false})
-        if (v <= s.formula.num_vars && try_candidate(without_var(s.formula, v, drop))) changed = true;
+        if (v <= cur.num_vars && try_candidate(without_var(cur, v, drop))) changed = true;
     // Single literals.
-    for (std::size_t j = 0; j < s.formula.clauses.size(); ++j)
-      for (std::size_t l = 0; j < s.formula.clauses.size() && l < s.formula.clauses[j].size(); ++l) {
-        if (s.formula.clauses[j].size() < 2) break;
-        mpsat::Formula g = s.formula;
+    for (std::size_t j = 0; j < cur.clauses.size(); ++j)
+      for (std::size_t l = 0; j < cur.clauses.size() && l < cur.clauses[j].size(); ++l) {
+        if (cur.clauses[j].size() < 2) break;
+        mpsat::Formula g = cur;
         g.clauses[j].erase(g.clauses[j].begin() + l);
         if (try_candidate(g)) changed = true;
       }
   }
+  if (tests) *tests = used;
+  return cur;
+}
+
+Shrunk shrink(const mpsat::Formula& f, const Options& opt, const std::string& claim, int max_tests) {
+  Shrunk s;
+  s.formula = f;
+  s.formula.comments.clear();
+  s.check = check_formula(s.formula, opt);
+  s.formula = shrink_formula(
+      f,
+      [&](const mpsat::Formula& g) {
+        FormulaCheck c = check_formula(g, opt);
+        if (c.outcome != Outcome::fail || c.claim != claim) return false;
+        s.check = std::move(c);
+        return true;
+      },
+      max_tests, &s.tests);
   return s;
 }
 

@@ -69,6 +69,13 @@ struct Shrunk {
   int tests = 0;
 };
 Shrunk shrink(const mpsat::Formula& f, const Options& opt, const std::string& claim, int max_tests = 2000);
+// The delta debugger behind shrink() and the geometric shrinker: from f
+// (comments dropped), tries smaller valid formulas (halving chunks of
+// clauses, each variable with or without its clauses, single literals) and
+// keeps each for which `still_fails` holds, until nothing shrinks or
+// max_tests candidates were tried (`tests` receives the count).
+mpsat::Formula shrink_formula(const mpsat::Formula& f, const std::function<bool(const mpsat::Formula&)>& still_fails,
+                              int max_tests, int* tests = nullptr);
 
 // ---- exhaustive plan space (small instances; independent of the solvers) --
 // Forward and backward shortest-path tables over (removed set, exit), with
