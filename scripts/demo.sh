@@ -6,7 +6,8 @@
 #   decode the plan back into an assignment, and verify the whole reduction
 #   (3 and 2 exits) against CryptoMiniSat; then the geometric pipeline
 #   (Section 3.2) on the shipped SRN-15 scene: solve exactly and greedily,
-#   replay both plans with the independent RRT* checker, draw them.
+#   replay both plans with the independent RRT* checker, draw them; and the
+#   Fig. 4 gadgets as a scene to scale, Lemma 1's plan replayed in geometry.
 #   Outputs go to build/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,5 +42,10 @@ S=instances/data/scene-srn15-2exits.json
 "$CRP" check "$S" "$OUT/srn15-greedy.json" --report "$OUT/srn15-greedy-check.json"
 "$CRP" render "$S" "$OUT/srn15-exact.json" -o "$OUT/srn15-exact.png"
 "$CRP" render "$S" "$OUT/srn15-greedy.json" -o "$OUT/srn15-greedy.png"
+
+echo; echo "== 6. the Fig. 4 gadgets built to scale (Section 4 in real geometry): Lemma 1's plan in the scene, replayed by the RRT* checker"
+"$CRP" reduce "$F" --scene "$OUT/fig4-scene.json" --plan-for sat --plan "$OUT/fig4-scene-plan.json"
+"$CRP" check "$OUT/fig4-scene.json" "$OUT/fig4-scene-plan.json" --report "$OUT/fig4-scene-check.json" | tail -n 1
+"$CRP" reduce "$F" --scene "$OUT/fig4-scene.json" --decode "$OUT/fig4-scene-plan.json"
 
 echo; echo "demo: all steps passed; outputs in $OUT/"

@@ -41,6 +41,7 @@ file() {  # file PATH : the file's normalised text, or its checksum for binaries
   case "$f" in
     *.png) echo "=== file $f: png $(wc -c < "$f" | tr -d ' ') bytes" >> "$OUT" ;;
     *.svg) echo "=== file $f: svg sha256 $(normalise < "$f" | sha256sum | cut -c1-16)" >> "$OUT" ;;
+    *.big.json) echo "=== file $f: json sha256 $(normalise < "$f" | sha256sum | cut -c1-16)" >> "$OUT" ;;
     *) { echo "=== file $f"; normalise < "$f"; } >> "$OUT" ;;
   esac
 }
@@ -80,6 +81,13 @@ run scene-check "$CRP" check "$S" exact.json --report exact-check.json; file exa
 run scene-check-greedy "$CRP" check "$S" greedy.json
 run render "$CRP" render "$S" exact.json -o exact.png; file exact.png
 run render-svg "$CRP" render "$S" greedy.json -o greedy.svg; file greedy.svg
+
+# scripts/demo.sh, step 6: the Fig. 4 gadgets as a scene to scale (large
+# files: checksums of their normalised text).
+run gadget-scene "$CRP" reduce "$F" --scene fig4-scene.big.json --plan-for sat --plan fig4-scene-plan.big.json
+file fig4-scene.big.json; file fig4-scene-plan.big.json
+run gadget-check "$CRP" check fig4-scene.big.json fig4-scene-plan.big.json
+run gadget-decode "$CRP" reduce "$F" --scene fig4-scene.big.json --decode fig4-scene-plan.big.json
 
 if [ "$MODE" = "--update" ]; then
   cp "$OUT" "$GOLDEN"
