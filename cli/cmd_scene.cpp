@@ -7,6 +7,7 @@
 #include "output.hpp"
 
 #include <crp/error.hpp>
+#include <crp/input.hpp>
 #include <crp/format.hpp>
 #include <crp/geometry.hpp>
 #include <crp/solver.hpp>
@@ -26,13 +27,10 @@ namespace {
 using nlohmann::json;
 
 json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = input::read_file(path);
   try {
-    return json::parse(ss.str());
-  } catch (const json::parse_error& e) {
+    return input::parse_json(text, path);
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for e.g. 1e309
     throw InputError(path + ": not valid JSON: " + e.what());
   }
 }

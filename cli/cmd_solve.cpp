@@ -11,6 +11,7 @@
 #include <crp/check.hpp>
 #include <crp/scene_check.hpp>
 #include <crp/error.hpp>
+#include <crp/input.hpp>
 #include <crp/solver.hpp>
 #include <crp/geometry.hpp>
 #include <crp/format.hpp>
@@ -51,10 +52,15 @@ std::uint64_t parse_count(const std::string& text, const char* option) {
 
 // The "format" field of a JSON file, or "" when the file is unreadable or not
 // JSON (the real reader then reports the error with its path).
-[[maybe_unused]] std::string declared_format(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "";
-  nlohmann::json doc = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+// The file's "format" field, or "" when it cannot be read (the reader then
+// reports why, with the input guards of crp/input.hpp).
+std::string declared_format(const std::string& path) {
+  nlohmann::json doc;
+  try {
+    doc = input::parse_json(input::read_file(path), path);
+  } catch (const std::exception&) {
+    return "";
+  }
   if (!doc.is_object()) return "";
   auto it = doc.find("format");
   return it != doc.end() && it->is_string() ? it->get<std::string>() : "";

@@ -5,6 +5,7 @@
 #include "cgal_ops.hpp"
 #include "plane.hpp"
 
+#include <crp/input.hpp>
 #include <crp/json_path.hpp>
 #include <crp/geometry.hpp>
 
@@ -442,14 +443,11 @@ Scene parse_scene(const json& doc, std::string_view source) {
 }
 
 Scene read_scene(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = input::read_file(path);  // regular files, size limit (docs/formats.md)
   json doc;
   try {
-    doc = json::parse(ss.str());
-  } catch (const json::parse_error& e) {
+    doc = input::parse_json(text, path);  // nesting limit, before the document is built
+  } catch (const json::exception& e) {    // parse_error, and out_of_range for e.g. 1e309
     throw InputError(path + ": not valid JSON: " + e.what());
   }
   return parse_scene(doc, path);

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -125,4 +126,28 @@ TEST_CASE("voronoi plans of a 3-exit SRN scene pass the replay checker; abstract
   CHECK(run("solve " + std::string(CRP_SOURCE_DIR) + "/instances/data/fig-example.json --solver voronoi -o " + out) ==
         2);
   CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("scene readers: a number out of range, deep nesting and a directory are input errors (exit 3)", "[cli]") {
+  std::ifstream in(std::string(CRP_SOURCE_DIR) + "/instances/data/scene-srn15-2exits.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string big = tmp("radius-1e309.json"), deep = tmp("deep-meta.json");
+  std::string b = text;
+  const auto at = b.find("\"radius\": 30");
+  REQUIRE(at != std::string::npos);
+  b.replace(at, 12, "\"radius\": 1e309");
+  std::ofstream(big) << b;
+  std::string d = text.substr(0, text.rfind('}')) + ", \"meta\": " + std::string(300000, '[') +
+                  std::string(300000, ']') + "}";
+  std::ofstream(deep) << d;
+  for (const std::string& f : {big, deep, std::string(CRP_TEST_TMP)}) {
+    INFO(f);
+    CHECK(run("scene info " + f) == 3);
+    CHECK(run("render " + f + " -o " + tmp("never.png")) == 3);
+    CHECK(run("solve " + f + " --solver greedy -o " + tmp("never.json")) == 3);
+  }
+  CHECK_FALSE(std::filesystem::exists(tmp("never.png")));
+  CHECK_FALSE(std::filesystem::exists(tmp("never.json")));
 }
