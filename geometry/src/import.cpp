@@ -1,6 +1,6 @@
 // Importer for the test-case text format published by the paper's first
-// author (wt160/Optimal-robot-picking, test-envs/testcases; described in
-// ../shared/external/README.md): robot radius, K object polygons, the
+// author (wt160/Optimal-robot-picking, test-envs/testcases; the format is
+// in docs/scene.md, "Commands"): robot radius, K object polygons, the
 // workspace polygon, optional obstacles. The files hold no exits, so exits
 // are options (default: one at the midpoint of the top side).
 #include "plane.hpp"
