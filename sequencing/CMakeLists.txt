@@ -8,6 +8,7 @@ add_library(crp_sequencing STATIC
   src/budget.cpp
   src/dp.cpp
   src/exact_common.cpp
+  src/exit_bound.cpp
   src/greedy.cpp
   src/heuristic_common.cpp
   src/lookahead.cpp

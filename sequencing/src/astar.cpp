@@ -42,7 +42,7 @@ class Search {
  public:
   Search(const Problem& p, const kit::AstarConfig& cfg, const Limits& lim)
       : p_(p), cfg_(cfg), budget_(lim, 256), n_(p.num_objects()), E_(p.num_exits()),
-        bounds_(p, cfg.exit_bound), nodes_(n_, 3 * E_), cur_(n_), next_(n_) {}
+        bounds_(p, cfg.bound), nodes_(n_, 3 * E_), cur_(n_), next_(n_) {}
 
   Result run();
 
@@ -67,6 +67,7 @@ class Search {
   kit::Budget budget_;
   int n_, E_;
   exact::BoundModel bounds_;
+  exact::BoundFrame frame_;  // the bound's work for the set being expanded
   SetTable nodes_;
   std::vector<Entry> heap_;
   ObjectSet cur_, next_;     // the set being expanded and its successor
@@ -200,6 +201,7 @@ void Search::expand(const Entry& top) {
         break;
       }
   }
+  bounds_.prepare(cur_, e, frame_);
   for (const auto& m : moves_) relax(top, m, depth);
 }
 
@@ -217,7 +219,7 @@ void Search::relax(const Entry& top, const Move& m, int depth) {
   next_ = cur_;
   next_.add(m.object);
   const int e2 = m.leave;
-  const double f2 = g2 + bounds_.lower_bound(next_, e2);
+  const double f2 = g2 + bounds_.successor(frame_, m.object, e2);
   if (f2 >= ub_) return;
   const std::int64_t found = nodes_.find(next_);
   std::uint32_t id;

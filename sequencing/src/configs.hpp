@@ -22,7 +22,7 @@ struct GreedyConfig {};
 inline ParamTable<GreedyConfig> greedy_params() { return {}; }
 
 struct AstarConfig {
-  bool exit_bound = true;    // docs/solvers.md "Bounds"
+  int bound = 2;             // docs/solvers.md "Bounds": 0 simple, 1 exits, 2 exits + potentials
   bool free_removal = true;  // docs/solvers.md "Free-removal rule"
   bool dominance = true;
   bool clustering = true;    // paper Section 5.1
@@ -30,7 +30,9 @@ struct AstarConfig {
 inline ParamTable<AstarConfig> astar_params() {
   using C = AstarConfig;
   return {
-      param(&C::exit_bound, "bound", 0, 1, "0: sum of cheapest options; 1: also the exit-visiting bound (|E| <= 5)"),
+      param(&C::bound, "bound", 0, 2,
+            "0: sum of cheapest options; 1: also the exit-visiting bound (|E| <= 5); "
+            "2: also that bound on costs reduced by exit potentials"),
       param(&C::free_removal, "free_removal", 0, 1, "1: apply the free-removal rule (docs/solvers.md)"),
       param(&C::dominance, "dominance", 0, 1, "1: prune (S,e) dominated by (S,e') with g' + travel*(e',e) <= g"),
       param(&C::clustering, "clustering", 0, 1,

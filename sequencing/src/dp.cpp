@@ -164,7 +164,7 @@ Result Dp::finish_optimal(Result r) const {
 // could still lower the minimum and, under a time limit, only while less
 // than 5% extra time has been used; elsewhere the simple bound stands in.
 Result Dp::finish_stopped(Result r, int k, const std::vector<Step>& greedy) const {
-  const exact::BoundModel bounds(p_, true);
+  const exact::BoundModel bounds(p_, exact::kBoundPotentials);
   const SetTable& layer = layers_[k];
   const double limit = budget_.limits().time_limit_s;
   double lb = kInf, best_f = kInf;

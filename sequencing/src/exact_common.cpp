@@ -1,6 +1,5 @@
 // Shared machinery of the exact solvers dp and astar (paper Sections 5.1 and
-// 5.3): the flat-arena set table, and the exit-visiting bound and
-// free-removal thresholds derived in docs/solvers.md.
+// 5.3): the flat-arena set table. The bounds are in exit_bound.cpp.
 #include "exact_common.hpp"
 
 #include <algorithm>
@@ -112,98 +111,6 @@ void SetTable::shrink() {
 std::uint64_t SetTable::bytes() const {
   return allocated_ * rec_words_ * sizeof(std::uint64_t) + index_.capacity() * sizeof(std::uint32_t) +
          blocks_.capacity() * sizeof(void*) + block_cap_.capacity() * sizeof(std::uint64_t);
-}
-
-// ============================================================ bounds ===
-
-BoundModel::BoundModel(const Problem& p, bool use_exit_bound)
-    : n_(p.num_objects()), e_(p.num_exits()), cheap_(kit::cheapest_bound(p)) {
-  use_exits_ = use_exit_bound && e_ > 1 && e_ <= kMaxBoundExits;
-  t_.assign(e_, std::vector<double>(e_, 0.0));
-  for (int i = 0; i < e_; ++i)
-    for (int j = 0; j < e_; ++j) t_[i][j] = p.travel(i, j);
-  free_thr_.assign(n_, kInf);
-  const int subsets = use_exits_ ? (1 << e_) : 1;
-  min_in_.assign(static_cast<std::size_t>(n_) * subsets, kInf);
-  moving_.assign(n_, {});
-  for (int k = 0; k < n_; ++k) {
-    for (const auto& b : p.bounds(k)) {
-      free_thr_[k] = std::min(free_thr_[k], b.cost - t_[b.enter][b.leave]);
-      if (use_exits_) {
-        for (int v = 0; v < subsets; ++v)
-          if ((v >> b.enter) & 1) {
-            double& m = min_in_[static_cast<std::size_t>(k) * subsets + v];
-            m = std::min(m, b.cost);
-          }
-        if (b.enter != b.leave) moving_[k].push_back(b);
-      }
-    }
-    if (p.bounds(k).empty()) free_thr_[k] = -kInf;
-  }
-}
-
-double BoundModel::lower_bound(const ObjectSet& removed, int exit) const {
-  const double base = simple(removed);
-  if (!use_exits_) return base;
-  const int E = e_;
-  const int subsets = 1 << E;
-  double sum[1 << kMaxBoundExits];
-  for (int v = 0; v < subsets; ++v) sum[v] = 0.0;
-  int remaining[kMaxObjectsOnStack];
-  int nrem = 0;
-  std::vector<int> many;
-  for (int k = 0; k < n_; ++k) {
-    if (removed.has(k)) continue;
-    const double* m = &min_in_[static_cast<std::size_t>(k) * subsets];
-    for (int v = 0; v < subsets; ++v) sum[v] += m[v];
-    if (moving_[k].empty()) continue;
-    if (nrem < kMaxObjectsOnStack) remaining[nrem++] = k;
-    else many.push_back(k);
-  }
-  double h = kInf;
-  for (int v = 0; v < subsets; ++v) {
-    if (!((v >> exit) & 1) || sum[v] == kInf) continue;
-    // Walk graph for V: travel*, plus for each remaining option a -> b with a
-    // in V a jump weighted by its excess over the object's cheapest in V.
-    double d[kMaxBoundExits][kMaxBoundExits];
-    for (int i = 0; i < E; ++i)
-      for (int j = 0; j < E; ++j) d[i][j] = t_[i][j];
-    auto add_jumps = [&](int k) {
-      const double mk = min_in_[static_cast<std::size_t>(k) * subsets + v];
-      for (const auto& b : moving_[k]) {
-        if (!((v >> b.enter) & 1)) continue;
-        const double w = b.cost - mk;
-        if (w < d[b.enter][b.leave]) d[b.enter][b.leave] = w;
-      }
-    };
-    for (int i = 0; i < nrem; ++i) add_jumps(remaining[i]);
-    for (int k : many) add_jumps(k);
-    for (int k = 0; k < E; ++k)
-      for (int i = 0; i < E; ++i)
-        for (int j = 0; j < E; ++j)
-          if (d[i][k] + d[k][j] < d[i][j]) d[i][j] = d[i][k] + d[k][j];
-    // Held-Karp over the subsets of V: shortest walk from `exit` visiting V.
-    double best[1 << kMaxBoundExits][kMaxBoundExits];
-    for (int u = 0; u < subsets; ++u)
-      for (int i = 0; i < E; ++i) best[u][i] = kInf;
-    best[1 << exit][exit] = 0.0;
-    for (int u = 0; u < subsets; ++u) {
-      if ((u & ~v) || !((u >> exit) & 1)) continue;
-      for (int last = 0; last < E; ++last) {
-        const double b = best[u][last];
-        if (b == kInf) continue;
-        for (int x = 0; x < E; ++x) {
-          if (((u >> x) & 1) || !((v >> x) & 1)) continue;
-          double& nb = best[u | (1 << x)][x];
-          nb = std::min(nb, b + d[last][x]);
-        }
-      }
-    }
-    double walk = kInf;
-    for (int last = 0; last < E; ++last) walk = std::min(walk, best[v][last]);
-    h = std::min(h, walk + sum[v]);
-  }
-  return std::max(base, h);
 }
 
 }  // namespace crp::exact

@@ -66,36 +66,71 @@ class SetTable {
 
 // ------------------------------------------------------------ bounds ---
 // Admissible lower bounds on the cost to remove every object not in a set,
-// starting from a given exit (docs/solvers.md "Bounds").
-//  - simple: sum over remaining objects of their cheapest option bound
-//    (kit::remaining_bound, bound.hpp);
-//  - exits (|E| <= kMaxBoundExits): min over exit sets V containing the
-//    current exit of [shortest walk from the exit visiting V on travel* plus
-//    jumps enter->leave for the remaining options o entering inside V, each
-//    weighted c(o) - m_k(V)] + sum over remaining objects k of m_k(V), their
-//    cheapest option bound entering inside V.
-//  The simple bound is consistent; the exit bound is admissible (astar
-//  reopens states, so consistency is not needed).
+// starting from a given exit (docs/solvers.md "Bounds"; implemented in
+// exit_bound.cpp).
+//  - simple (level 0): sum over remaining objects of their cheapest option
+//    bound (kit::remaining_bound, bound.hpp);
+//  - exits (level 1, 2 <= |E| <= kMaxBoundExits): min over exit sets V
+//    containing the current exit of [shortest walk from the exit visiting V
+//    on travel* plus jumps enter->leave for the remaining options o entering
+//    inside V, each weighted c(o) - m_k(V)] + sum over remaining objects k of
+//    m_k(V), their cheapest option bound entering inside V;
+//  - potentials (level 2): the same bound once more on costs reduced by exit
+//    potentials pi (c(o) - pi_a + pi_b, travel*(x,y) - pi_x + pi_y, plus
+//    pi_exit - pi_end). Any pi with pi_x - pi_y <= travel*(x,y) keeps it
+//    admissible; pi is chosen for each expanded set by a few steps of ascent
+//    on the dual of the robot-flow relaxation, so that a route forced back to
+//    the same exit again and again is paid for.
+// Incremental use (astar): prepare() does the work for an expanded set S
+// once; successor() then bounds S + {k} in O(2^|E|) from that frame, using
+// S's walk graphs (they include k's jumps, so the walks can only be shorter:
+// still admissible) and S's sums minus k's terms.
 inline constexpr int kMaxBoundExits = 5;
+inline constexpr int kBoundSimple = 0, kBoundExits = 1, kBoundPotentials = 2;
+
+struct BoundFrame {
+  static constexpr int kViews = 2;
+  static constexpr int kSubsets = 1 << kMaxBoundExits;
+  int views = 0;
+  double simple = 0.0;                              // sum of cheapest over objects not in S
+  double pi[kViews][kMaxBoundExits] = {};           // the view's exit potentials
+  double sum[kViews][kSubsets] = {};                // sum over objects not in S of finite m~_k(V)
+  int blocked[kViews][kSubsets] = {};               // objects not in S with no bound entering V
+  double walk[kViews][kSubsets][kMaxBoundExits] = {};  // W~_V(x) + tail - pi_end; kInf if x not in V
+};
 
 class BoundModel {
  public:
-  BoundModel(const Problem& p, bool use_exit_bound);
+  BoundModel(const Problem& p, int level);
+  // The bound of (removed, exit), from scratch.
   double lower_bound(const ObjectSet& removed, int exit) const;
+  // The work for set `removed` (the robot at `exit` picks the potentials).
+  void prepare(const ObjectSet& removed, int exit, BoundFrame& f) const;
+  // The bound of the frame's own set with the robot at `exit`.
+  double evaluate(const BoundFrame& f, int exit) const;
+  // The bound of the frame's set plus `object` with the robot at `exit`.
+  double successor(const BoundFrame& f, int object, int exit) const;
   double simple(const ObjectSet& removed) const { return kit::remaining_bound(cheap_, removed); }
   // Free-removal threshold of object k: min over its bounds o of
   // c(o) - travel*(a_o, b_o) (docs/solvers.md "Free-removal rule").
   double free_threshold(int k) const { return free_thr_[k]; }
-  bool exit_bound_active() const { return use_exits_; }
+  bool exit_bound_active() const { return level_ >= kBoundExits; }
+  // The potentials chosen at the root (nothing removed, the start exit).
+  const std::vector<double>& root_potentials() const { return pi_root_; }
 
  private:
-  int n_ = 0, e_ = 1;
-  bool use_exits_ = false;
+  void ascend(const int* rem, int nrem, int exit, std::vector<double>& pi, int iterations, double step0) const;
+  double flow_dual(const int* rem, int nrem, int exit, const std::vector<double>& pi,
+                   std::vector<double>* grad) const;
+  double reduced_min_in(int k, const double* pi, int v) const;
+  void fill_view(const int* rem, int nrem, int view, BoundFrame& f) const;
+
+  int n_ = 0, e_ = 1, level_ = 0;
+  double scale_ = 0.0;  // the largest travel*: the ascent's step unit
   std::vector<std::vector<double>> t_;
   kit::CheapestBound cheap_;
-  std::vector<double> min_in_;     // n * 2^E: cheapest bound entering inside V
-  std::vector<std::vector<OptionBound>> moving_;  // per object: its bounds with enter != leave
-  static constexpr int kMaxObjectsOnStack = 512;
+  std::vector<std::vector<OptionBound>> opts_;  // per object: its bounds
+  std::vector<double> pi_root_;
   std::vector<double> free_thr_;
 };
 

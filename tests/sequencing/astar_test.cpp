@@ -229,7 +229,7 @@ TEST_CASE("the free-removal rule without the travel term would be unsound") {
   bool weak = true;
   for (const auto& b : p.bounds(0)) weak = weak && (1.0 <= b.cost);
   CHECK(weak);
-  const crp::exact::BoundModel bm(p, true);
+  const crp::exact::BoundModel bm(p, crp::exact::kBoundExits);
   const crp::Move ostar{0, 0, 0, 0, 1.0};
   CHECK_FALSE(crp::exact::is_free_removal(bm, ostar, 0));
   CHECK(bm.free_threshold(0) == Approx(-9.0));
@@ -240,6 +240,6 @@ TEST_CASE("the free-removal rule without the travel term would be unsound") {
   // And where the travel term is paid for, the rule fires.
   in.objects[0].options[1].cost = 12.0;
   const crp::AbstractProblem p2(in);
-  const crp::exact::BoundModel bm2(p2, true);
+  const crp::exact::BoundModel bm2(p2, crp::exact::kBoundExits);
   CHECK(crp::exact::is_free_removal(bm2, ostar, 0));
 }

@@ -204,7 +204,7 @@ TEST_CASE("typed config defaults equal the registry's declared defaults") {
   check_table("beam", kit::beam_params());
   check_table("mcts", kit::mcts_params());
   // The defaults themselves, as docs/solvers.md and docs/heuristics.md state them.
-  CHECK(kit::AstarConfig{}.exit_bound);
+  CHECK(kit::AstarConfig{}.bound == 2);
   CHECK(kit::AstarConfig{}.free_removal);
   CHECK(kit::AstarConfig{}.dominance);
   CHECK(kit::AstarConfig{}.clustering);
@@ -228,7 +228,7 @@ TEST_CASE("a --solver spec reaches the typed config field by field") {
   CHECK(mc.seed == 9);
   CHECK(mc.epsilon == 0.0);
   const auto ac = kit::read_config(kit::astar_params(), parse_solver_spec("astar:bound=0,dominance=0").params);
-  CHECK_FALSE(ac.exit_bound);
+  CHECK(ac.bound == 0);
   CHECK_FALSE(ac.dominance);
   CHECK(ac.free_removal);
   CHECK(ac.clustering);

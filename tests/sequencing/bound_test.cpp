@@ -1,0 +1,155 @@
+// Tests of the exact solvers' bounds (sequencing/src/exit_bound.cpp,
+// docs/solvers.md "Bounds"): at every reachable state of small random
+// instances, every bound level, from scratch and incrementally from the
+// parent's frame, is never above the exact cost to go, which the test
+// computes itself by memoised recursion over (removed set, exit) from the
+// Instance data alone. The potentials stay feasible, and the potential bound
+// is strictly tighter on the instances it was built for.
+#include "../../sequencing/src/exact_common.hpp"  // white-box: BoundModel
+
+#include <crp/model.hpp>
+#include <crp/problem.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <vector>
+
+namespace {
+
+constexpr double kInfD = std::numeric_limits<double>::infinity();
+
+// Exact cost to go from (mask, exit), by the test's own recursion.
+struct CostToGo {
+  const crp::Instance& in;
+  int n, E;
+  std::vector<std::vector<double>> T;
+  std::vector<double> memo;  // (mask * E + exit), NaN = unknown
+
+  explicit CostToGo(const crp::Instance& inst)
+      : in(inst), n(static_cast<int>(inst.objects.size())), E(static_cast<int>(inst.exits.size())),
+        T(inst.exit_travel), memo(static_cast<std::size_t>(1u << n) * E, std::numeric_limits<double>::quiet_NaN()) {
+    for (int i = 0; i < E; ++i) T[i][i] = 0.0;
+    for (int m = 0; m < E; ++m)
+      for (int i = 0; i < E; ++i)
+        for (int j = 0; j < E; ++j) T[i][j] = std::min(T[i][j], T[i][m] + T[m][j]);
+  }
+  double operator()(unsigned mask, int e) {
+    if (mask == (1u << n) - 1) return 0.0;
+    double& slot = memo[static_cast<std::size_t>(mask) * E + e];
+    if (slot == slot) return slot;
+    double best = kInfD;
+    for (int k = 0; k < n; ++k) {
+      if ((mask >> k) & 1) continue;
+      for (const auto& o : in.objects[k].options) {
+        bool ok = true;
+        for (int r : o.requires_) ok = ok && ((mask >> r) & 1);
+        if (ok) best = std::min(best, T[e][o.enter] + o.cost + (*this)(mask | (1u << k), o.leave));
+      }
+    }
+    return slot = best;
+  }
+};
+
+crp::ObjectSet set_of(unsigned mask, int n) {
+  crp::ObjectSet s(n);
+  for (int k = 0; k < n; ++k)
+    if ((mask >> k) & 1) s.add(k);
+  return s;
+}
+
+crp::Instance instance(std::uint64_t seed) {
+  crp::RandomSpec s;
+  s.objects = 2 + static_cast<int>(seed % 6);
+  s.exits = 2 + static_cast<int>(seed % 4);          // 2..5 exits
+  s.same_exit_prob = (seed % 3 == 0) ? 0.6 : 0.0;    // mostly robot-moving options
+  s.req_prob = 0.3;
+  s.seed = seed;
+  return crp::random_instance(s);
+}
+
+}  // namespace
+
+TEST_CASE("every bound level, from scratch and from the parent's frame, is below the exact cost to go") {
+  long long states = 0, successors = 0;
+  int tighter = 0;
+  for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+    const crp::Instance in = instance(seed);
+    const crp::AbstractProblem p(in);
+    CostToGo opt(in);
+    const int n = p.num_objects(), E = p.num_exits();
+    const crp::exact::BoundModel b0(p, crp::exact::kBoundSimple), b1(p, crp::exact::kBoundExits),
+        b2(p, crp::exact::kBoundPotentials);
+    if (b2.lower_bound(crp::ObjectSet(n), p.start()) > b1.lower_bound(crp::ObjectSet(n), p.start()) + 1e-9)
+      ++tighter;
+    std::vector<crp::Move> moves;
+    for (unsigned mask = 0; mask < (1u << n); ++mask) {
+      const crp::ObjectSet s = set_of(mask, n);
+      for (int e = 0; e < E; ++e) {
+        const double v = opt(mask, e);
+        if (v == kInfD) continue;
+        ++states;
+        for (const auto* b : {&b0, &b1, &b2}) {
+          INFO("seed=" << seed << " mask=" << mask << " exit=" << e << " opt=" << v);
+          CHECK(b->lower_bound(s, e) <= v + 1e-9);
+          crp::exact::BoundFrame f;
+          b->prepare(s, e, f);
+          CHECK(b->evaluate(f, e) <= v + 1e-9);
+          moves.clear();
+          p.available(s, moves);
+          for (const auto& m : moves) {
+            const double vc = opt(mask | (1u << m.object), m.leave);
+            if (vc == kInfD) continue;
+            ++successors;
+            INFO("successor " << m.object << " at " << m.leave << " opt=" << vc);
+            CHECK(b->successor(f, m.object, m.leave) <= vc + 1e-9);
+          }
+        }
+      }
+    }
+  }
+  CHECK(states > 5000);
+  CHECK(successors > 10000);
+  CHECK(tighter >= 20);  // the potentials pay for routes that come back
+}
+
+TEST_CASE("the root potentials are feasible: pi_x - pi_y <= travel*(x, y)") {
+  int nonzero = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const crp::Instance in = instance(seed);
+    const crp::AbstractProblem p(in);
+    const crp::exact::BoundModel b(p, crp::exact::kBoundPotentials);
+    const auto& pi = b.root_potentials();
+    REQUIRE(static_cast<int>(pi.size()) == p.num_exits());
+    bool any = false;
+    for (int x = 0; x < p.num_exits(); ++x)
+      for (int y = 0; y < p.num_exits(); ++y) {
+        CHECK(pi[x] - pi[y] <= p.travel(x, y) + 1e-9);
+        any = any || pi[x] != 0.0;
+      }
+    nonzero += any;
+  }
+  CHECK(nonzero >= 10);
+}
+
+TEST_CASE("a route forced back again and again: the potential bound is exact, the exit bound is not") {
+  // Four objects, each removable only by entering at L and leaving at R
+  // (cost 1); travel L-R is 5. The robot starts at L: it must come back
+  // from R three times, so OPT = 4 + 3 * 5 = 19. The exit-visiting bound
+  // sees one visit of L and R: 4 + 0.
+  crp::Instance in;
+  in.name = "back-and-forth";
+  in.exits = {"L", "R"};
+  in.exit_travel = {{0, 5}, {5, 0}};
+  for (int k = 0; k < 4; ++k) {
+    crp::Object o;
+    o.name = "o" + std::to_string(k);
+    o.options.push_back(crp::Option{0, 1, 1.0, {}});
+    in.objects.push_back(o);
+  }
+  const crp::AbstractProblem p(in);
+  const crp::ObjectSet none(4);
+  CHECK(crp::exact::BoundModel(p, crp::exact::kBoundExits).lower_bound(none, 0) == Approx(4.0));
+  CHECK(crp::exact::BoundModel(p, crp::exact::kBoundPotentials).lower_bound(none, 0) == Approx(19.0));
+  CHECK(CostToGo(in)(0u, 0) == Approx(19.0));
+}
