@@ -38,6 +38,7 @@ struct SolveArgs {
   double time_limit = 0.0;  // 0: none
   std::string seed = "1";   // parsed strictly: CLI11 would wrap "-5" into a huge unsigned
   std::string max_states;   // empty: the solver default
+  std::string max_memory;   // empty: crp::default_max_memory()
   std::string out;
 };
 
@@ -48,6 +49,24 @@ std::uint64_t parse_count(const std::string& text, const char* option) {
   if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
     throw UsageError(std::string(option) + " must be an integer in [0, 18446744073709551615], got '" + text + "'");
   return v;
+}
+
+// A memory size: a decimal integer of bytes, or with a binary suffix K, M, G
+// or T (KiB ... TiB), at least 1 MiB.
+std::uint64_t parse_memory(const std::string& text) {
+  const std::string bad = "--max-memory must be a size such as 512M, 4G or 1073741824 (>= 1M), got '" + text + "'";
+  std::uint64_t v = 0;
+  auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc()) throw UsageError(bad);
+  const std::string unit(r.ptr, text.data() + text.size());
+  int shift = 0;
+  if (unit == "K") shift = 10;
+  else if (unit == "M") shift = 20;
+  else if (unit == "G") shift = 30;
+  else if (unit == "T") shift = 40;
+  else if (!unit.empty()) throw UsageError(bad);
+  if (v > (UINT64_MAX >> shift) || (v << shift) < (1ull << 20)) throw UsageError(bad);
+  return v << shift;
 }
 
 // The "format" field of a JSON file, or "" when the file is unreadable or not
@@ -98,6 +117,7 @@ int run_solve(const SolveArgs& a, CLI::App* sub, bool scene_only) {
     opt.limits.max_states = parse_count(a.max_states, "--max-states");
     if (opt.limits.max_states == 0) throw UsageError("--max-states must be at least 1");
   }
+  if (sub->count("--max-memory")) opt.limits.max_bytes = opt.limits.max_resident = parse_memory(a.max_memory);
   Result r;
   nlohmann::json plan;
   double build_s = -1;  // scenes only
@@ -224,6 +244,8 @@ void add_solve_verb(CLI::App& parent, bool scene_only, int* exit_code) {
   sub->add_option("--time-limit", a->time_limit, "wall-clock limit in seconds");
   sub->add_option("--seed", a->seed, "random seed (stored in the plan)")->capture_default_str();
   sub->add_option("--max-states", a->max_states, "cap on stored search states");
+  sub->add_option("--max-memory", a->max_memory,
+                  "memory cap (tables and process), e.g. 4G; default: half the RAM");
   sub->add_option("-o,--output", a->out, "write the plan here (default: stdout)");
   sub->callback([a, sub, scene_only, exit_code] { *exit_code = run_solve(*a, sub, scene_only); });
 }

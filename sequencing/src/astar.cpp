@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -19,12 +20,15 @@ namespace {
 
 using exact::SetTable;
 
-// Payload of one set record: for each exit x, three words:
-//   [3x]   g (double bits; +inf = not reached)
-//   [3x+1] parent set id (low 32) | parent exit (bits 32..47) | flags (48..63)
-//   [3x+2] object (low 32) | option (high 32) of the move into this state
-constexpr std::uint64_t kClosed = std::uint64_t{1} << 48;
-constexpr std::uint64_t kHasParent = std::uint64_t{1} << 49;
+// Payload of one set record: one word per exit x, the double g(S, x) (+inf:
+// not reached) with its sign bit as the closed flag (g >= 0, so -g marks a
+// closed state). No parent links: plans are rebuilt backwards from the g
+// values (Search::path_to), so a stored state costs 8 bytes per exit plus
+// its key.
+double g_of_word(std::uint64_t w) { return std::fabs(std::bit_cast<double>(w)); }
+bool closed_word(std::uint64_t w) { return std::signbit(std::bit_cast<double>(w)); }
+std::uint64_t open_word(double g) { return std::bit_cast<std::uint64_t>(g); }
+std::uint64_t closed_of(double g) { return std::bit_cast<std::uint64_t>(-g); }
 
 struct Entry {
   double f, g;
@@ -42,15 +46,25 @@ class Search {
  public:
   Search(const Problem& p, const kit::AstarConfig& cfg, const Limits& lim)
       : p_(p), cfg_(cfg), budget_(lim, 256), n_(p.num_objects()), E_(p.num_exits()),
-        bounds_(p, cfg.bound), nodes_(n_, 3 * E_), cur_(n_), next_(n_) {}
+        bounds_(p, cfg.bound), nodes_(n_, E_), cur_(n_), next_(n_) {}
 
   Result run();
 
  private:
-  double g_of(std::uint64_t id, int x) const { return std::bit_cast<double>(nodes_.payload(id)[3 * x]); }
+  double g_of(std::uint64_t id, int x) const { return g_of_word(nodes_.payload(id)[x]); }
   bool dominated(std::uint64_t id, int e, double g) const;
+  bool step_back(ObjectSet& s, int& at, double& g, bool closed_only, std::vector<Step>& rev) const;
   std::vector<Step> path_to(std::uint32_t id, int e) const;
   std::uint64_t bytes() const { return nodes_.bytes() + heap_.capacity() * sizeof(Entry); }
+  // Room for one more state (a possible table block, index rebuild and heap
+  // doubling) within the memory cap; otherwise the search stops and the
+  // state's f stays in the answer's lower bound.
+  bool room_for(double f) {
+    const std::uint64_t heap_growth = heap_.size() == heap_.capacity() ? 2 * heap_.capacity() * sizeof(Entry) : 0;
+    if (budget_.hold(stored_, bytes() + nodes_.growth_bytes() + heap_growth)) return true;
+    lost_f_ = std::min(lost_f_, f);
+    return false;
+  }
   void push(const Entry& en) {
     heap_.push_back(en);
     std::push_heap(heap_.begin(), heap_.end(), worse);
@@ -74,6 +88,7 @@ class Search {
   std::vector<Move> moves_;
   std::vector<Step> incumbent_;
   double ub_ = kInf;
+  double lost_f_ = kInf;     // least f of a state dropped at the memory cap
   std::uint64_t stored_ = 0, peak_ = 0;
 };
 
@@ -91,39 +106,54 @@ bool Search::dominated(std::uint64_t id, int e, double g) const {
   return false;
 }
 
-std::vector<Step> Search::path_to(std::uint32_t id, int e) const {
-  // Collect (set id, exit) pairs back to the root, then replay forwards.
-  std::vector<std::pair<std::uint32_t, int>> chain;
-  std::uint32_t cid = id;
-  int ce = e;
-  while (true) {
-    const std::uint64_t link = nodes_.payload(cid)[3 * ce + 1];
-    if (!(link & kHasParent)) break;
-    chain.emplace_back(cid, ce);
-    cid = static_cast<std::uint32_t>(link & 0xffffffffu);
-    ce = static_cast<int>((link >> 32) & 0xffffu);
-  }
-  std::reverse(chain.begin(), chain.end());
-  std::vector<Step> steps;
-  ObjectSet s(n_);
-  nodes_.read_key(cid, s);
-  int at = ce;
+// One step backwards from (s, at) with cost g: a stored predecessor
+// (s - k, x) and a move of k leaving at `at` with g(s - k, x) + travel*(x,
+// enter) + cost <= g, computed in the order relax() uses, so the state's own
+// parent always qualifies (its g can only have dropped since). On success
+// the step is appended to `rev` and (s, at, g) become the predecessor's.
+bool Search::step_back(ObjectSet& s, int& at, double& g, bool closed_only, std::vector<Step>& rev) const {
   std::vector<Move> moves;
-  for (const auto& [nid, ne] : chain) {
-    const std::uint64_t mv = nodes_.payload(nid)[3 * ne + 2];
-    const int obj = static_cast<int>(mv & 0xffffffffu);
-    const int opt = static_cast<int>(mv >> 32);
+  for (int k = 0; k < n_; ++k) {
+    if (!s.has(k)) continue;
+    ObjectSet prev = s;
+    prev.remove(k);
+    const std::int64_t pid = nodes_.find(prev);
+    if (pid < 0) continue;
+    const std::uint64_t* pay = nodes_.payload(static_cast<std::uint64_t>(pid));
+    bool any = false;
+    for (int x = 0; x < E_; ++x) any = any || (g_of_word(pay[x]) < kInf && (!closed_only || closed_word(pay[x])));
+    if (!any) continue;
     moves.clear();
-    p_.available(s, moves);
-    const Move* m = nullptr;
-    for (const auto& x : moves)
-      if (x.object == obj && x.option == opt) m = &x;
-    if (!m) throw std::logic_error("astar: stored move is not available (internal error)");
-    steps.push_back(Step{obj, opt, m->enter, m->leave, p_.travel(at, m->enter) + m->cost});
-    s.add(obj);
-    at = m->leave;
+    p_.available(prev, moves);
+    for (const auto& m : moves) {
+      if (m.object != k || m.leave != at) continue;
+      for (int x = 0; x < E_; ++x) {
+        const double gx = g_of_word(pay[x]);
+        if (gx == kInf || (closed_only && !closed_word(pay[x]))) continue;
+        if (gx + p_.travel(x, m.enter) + m.cost <= g) {
+          rev.push_back(Step{m.object, m.option, m.enter, m.leave, p_.travel(x, m.enter) + m.cost});
+          s = prev;
+          at = x;
+          g = gx;
+          return true;
+        }
+      }
+    }
   }
-  return steps;
+  return false;
+}
+
+std::vector<Step> Search::path_to(std::uint32_t id, int e) const {
+  ObjectSet s(n_);
+  nodes_.read_key(id, s);
+  int at = e;
+  double g = g_of(id, e);
+  std::vector<Step> rev;
+  while (s.count() > 0)
+    if (!step_back(s, at, g, true, rev) && !step_back(s, at, g, false, rev))
+      throw std::logic_error("astar: no stored predecessor (internal error)");
+  std::reverse(rev.begin(), rev.end());
+  return rev;
 }
 
 // Completes state (id, e) greedily; keeps the plan if it beats the incumbent.
@@ -148,8 +178,8 @@ void Search::open_root() {
   bool ins = false;
   const std::uint32_t root = nodes_.insert(cur_, &ins);
   std::uint64_t* pay = nodes_.payload(root);
-  for (int x = 0; x < E_; ++x) pay[3 * x] = std::bit_cast<std::uint64_t>(kInf);
-  pay[3 * start] = std::bit_cast<std::uint64_t>(0.0);
+  for (int x = 0; x < E_; ++x) pay[x] = open_word(kInf);
+  pay[start] = open_word(0.0);
   stored_ = 1;
   heap_.push_back(Entry{lb, 0.0, root, static_cast<std::uint32_t>(start)});
 }
@@ -166,9 +196,9 @@ bool Search::next_open(Entry& top) {
     heap_.pop_back();
     std::uint64_t* pay = nodes_.payload(top.set);
     const int e = static_cast<int>(top.exit);
-    if (std::bit_cast<double>(pay[3 * e]) != top.g || (pay[3 * e + 1] & kClosed)) continue;  // stale
+    if (closed_word(pay[e]) || g_of_word(pay[e]) != top.g) continue;  // stale
     if (cfg_.dominance && dominated(top.set, e, top.g)) {
-      pay[3 * e + 1] |= kClosed;
+      pay[e] = closed_of(top.g);
       continue;
     }
     const std::uint64_t b = bytes();
@@ -177,7 +207,7 @@ bool Search::next_open(Entry& top) {
       push(top);
       return false;
     }
-    pay[3 * e + 1] |= kClosed;
+    pay[e] = closed_of(top.g);
     return true;
   }
   return false;
@@ -227,25 +257,24 @@ void Search::relax(const Entry& top, const Move& m, int depth) {
     id = static_cast<std::uint32_t>(found);
     if (g_of(id, e2) <= g2) return;
     if (cfg_.dominance && dominated(id, e2, g2)) return;
+    if (!room_for(f2)) return;
   } else {
+    if (!room_for(f2)) return;
     bool ins = false;
     id = nodes_.insert(next_, &ins);
     std::uint64_t* np = nodes_.payload(id);
-    for (int x = 0; x < E_; ++x) np[3 * x] = std::bit_cast<std::uint64_t>(kInf);
+    for (int x = 0; x < E_; ++x) np[x] = open_word(kInf);
   }
   std::uint64_t* np = nodes_.payload(id);
-  if (std::bit_cast<double>(np[3 * e2]) == kInf) ++stored_;
-  np[3 * e2] = std::bit_cast<std::uint64_t>(g2);
-  np[3 * e2 + 1] = kHasParent | (static_cast<std::uint64_t>(e) << 32) | top.set;  // open again
-  np[3 * e2 + 2] =
-      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(m.option)) << 32) | static_cast<std::uint32_t>(m.object);
+  if (g_of_word(np[e2]) == kInf) ++stored_;
+  np[e2] = open_word(g2);  // open (again)
   push(Entry{f2, g2, id, static_cast<std::uint32_t>(e2)});
 }
 
 // Stopped: the least f on the open list is a proven lower bound. Tries to
 // improve the incumbent by completing the most promising open state greedily.
 Result Search::finish_stopped(Result r) {
-  double lb = ub_;
+  double lb = std::min(ub_, lost_f_);
   const Entry* best = nullptr;
   for (const auto& en : heap_) {
     lb = std::min(lb, en.f);

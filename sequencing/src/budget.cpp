@@ -1,7 +1,35 @@
 // The one run budget shared by every solver (see budget.hpp).
 #include "budget.hpp"
 
+#include <algorithm>
+#include <cstdio>
+#include <unistd.h>
+
+namespace crp {
+
+std::uint64_t default_max_memory() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page <= 0) return 8ull << 30;
+  const std::uint64_t half = static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) / 2;
+  return std::max<std::uint64_t>(half, 256ull << 20);
+}
+
+}  // namespace crp
+
 namespace crp::kit {
+
+namespace {
+// Resident bytes of this process (/proc/self/statm), 0 where unknown.
+std::uint64_t resident_bytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  unsigned long long size = 0, resident = 0;
+  const int got = std::fscanf(f, "%llu %llu", &size, &resident);
+  std::fclose(f);
+  const long page = sysconf(_SC_PAGESIZE);
+  return got == 2 && page > 0 ? resident * static_cast<std::uint64_t>(page) : 0;
+}
+}  // namespace
 
 Budget::Budget(const Limits& lim, unsigned clock_every)
     : lim_(lim), clock_every_(clock_every == 0 ? 1 : clock_every), t0_(std::chrono::steady_clock::now()) {}
@@ -19,9 +47,15 @@ bool Budget::over_caps(std::uint64_t stored, std::uint64_t bytes) {
 
 bool Budget::hit(std::uint64_t stored, std::uint64_t bytes) {
   if (!reason_.empty()) return true;
-  if (expanded_ >= lim_.max_expansions) reason_ = "expansion-limit";
-  else if (over_caps(stored, bytes)) return true;
-  else if (lim_.time_limit_s != kInf && checks_++ % clock_every_ == 0 && elapsed() >= lim_.time_limit_s)
+  if (expanded_ >= lim_.max_expansions) {
+    reason_ = "expansion-limit";
+    return true;
+  }
+  if (over_caps(stored, bytes)) return true;
+  const bool tick = checks_++ % clock_every_ == 0;  // the clock and /proc are read on ticks only
+  if (tick && lim_.max_resident != UINT64_MAX && resident_bytes() >= lim_.max_resident)
+    reason_ = "memory-limit";
+  else if (tick && lim_.time_limit_s != kInf && elapsed() >= lim_.time_limit_s)
     reason_ = "time-limit";
   return !reason_.empty();
 }

@@ -3,8 +3,10 @@
 // same rule in dp, astar and the Section 5.2 heuristics. A solver calls
 // spend() before each expansion (its own unit, documented in the solver)
 // with the states and bytes it holds at that moment; a limit L on a quantity
-// q is hit when q >= L. Once hit, the budget stays spent and reason() names
-// the limit with the stop_reason strings of crp::Result. Not a public header.
+// q is hit when q >= L. The process's resident memory is read with the
+// clock against max_resident, so the cap holds for the oracle's caches too.
+// Once hit, the budget stays spent and reason() names the limit with the
+// stop_reason strings of crp::Result. Not a public header.
 #pragma once
 
 #include <crp/solver.hpp>
@@ -17,15 +19,16 @@ namespace crp::kit {
 
 class Budget {
  public:
-  // The wall clock is read on the first check and then on every
-  // `clock_every`-th one (the exact solvers expand cheap states and pass 256;
-  // the heuristics read it at every check). Counted limits are exact.
+  // The wall clock and the resident memory are read on the first check and
+  // then on every `clock_every`-th one (the exact solvers expand cheap
+  // states and pass 256; the heuristics read them at every check). Counted
+  // limits are exact.
   explicit Budget(const Limits& lim, unsigned clock_every = 1);
 
   // Checks every limit against the expansions spent so far and the given
   // holdings; returns false (and sets reason()) when one is hit, otherwise
   // counts one expansion and returns true. Order: expansions, states, bytes,
-  // time.
+  // resident memory, time.
   bool spend(std::uint64_t stored = 0, std::uint64_t bytes = 0);
   // The state and byte caps alone, for growth inside an expansion (no
   // expansion counted, no clock read).

@@ -108,6 +108,16 @@ void SetTable::shrink() {
   if (tight_cap < index_.size()) rebuild_index(tight_cap);
 }
 
+std::uint64_t SetTable::growth_bytes() const {
+  std::uint64_t g = 0;
+  if (size_ == allocated_) {
+    const std::size_t b = blocks_.size();
+    g += (b <= static_cast<std::size_t>(kDoublings) ? (kFirstBlock << b) : kBigBlock) * rec_words_ * sizeof(std::uint64_t);
+  }
+  if ((size_ + 1) * 2 > index_.size()) g += 2 * index_.size() * sizeof(std::uint32_t);
+  return g;
+}
+
 std::uint64_t SetTable::bytes() const {
   return allocated_ * rec_words_ * sizeof(std::uint64_t) + index_.capacity() * sizeof(std::uint32_t) +
          blocks_.capacity() * sizeof(void*) + block_cap_.capacity() * sizeof(std::uint64_t);

@@ -48,6 +48,9 @@ class SetTable {
   void shrink();
   // Capacity-based bytes of the arena blocks and the index.
   std::uint64_t bytes() const;
+  // Bytes the next insert may add at its peak: a new block, or an index
+  // rebuild (the old and the new index live side by side for a moment).
+  std::uint64_t growth_bytes() const;
 
  private:
   std::uint64_t* locate(std::uint64_t id) const;

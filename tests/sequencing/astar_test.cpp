@@ -69,6 +69,45 @@ TEST_CASE("astar under counted budgets returns a plan with a valid lower bound")
   CHECK(rs.lower_bound <= ref.cost * (1 + 1e-12));
 }
 
+TEST_CASE("astar at its memory cap: tables never above the cap, a plan and a proven bound") {
+  crp::RandomSpec s;
+  s.objects = 30;
+  s.exits = 3;
+  s.same_exit_prob = 0.0;
+  s.seed = 7;
+  const auto in = crp::random_instance(s);
+  const crp::AbstractProblem p(in);
+  const auto full = run(p, "astar");
+  REQUIRE(full.status == crp::Status::optimal);
+  REQUIRE(full.peak_bytes > (1u << 18));
+  for (std::uint64_t cap : {full.peak_bytes / 2, full.peak_bytes / 8, std::uint64_t{1} << 16}) {
+    crp::Limits lim;
+    lim.max_bytes = cap;
+    const auto r = run(p, "astar", lim);
+    INFO("cap=" << cap << " peak=" << r.peak_bytes << " lb=" << r.lower_bound << " opt=" << full.cost);
+    CHECK(r.status == crp::Status::feasible);
+    CHECK(r.stop_reason == "memory-limit");
+    CHECK(r.peak_bytes <= cap);
+    CHECK(r.lower_bound <= full.cost * (1 + 1e-12));
+    CHECK(crp::plan_cost(p, r.steps) == r.cost);
+  }
+}
+
+TEST_CASE("astar stores under 100 bytes per state, open list included") {
+  crp::RandomSpec s;
+  s.objects = 40;
+  s.exits = 3;
+  s.same_exit_prob = 0.0;
+  s.seed = 2;
+  const auto in = crp::random_instance(s);
+  const crp::AbstractProblem p(in);
+  crp::Limits lim;
+  lim.max_expansions = 200000;
+  const auto r = run(p, "astar:bound=1", lim);
+  REQUIRE(r.stored > 100000);
+  CHECK(static_cast<double>(r.peak_bytes) / static_cast<double>(r.stored) < 100.0);
+}
+
 TEST_CASE("astar proves infeasibility") {
   Instance in = make(4, {"M", "L"}, {{0, 2}, {2, 0}});
   in.objects[0].options = {Option{0, 0, 1, {}}};

@@ -83,6 +83,14 @@ TEST_CASE("the budget checks expansions, states, bytes and time, in that order, 
   CHECK(m.reason() == "memory-limit");
   CHECK(m.expanded() == 0);
 
+  Limits rss;
+  rss.max_resident = 1;  // this process holds more than a byte: met at the first read
+  kit::Budget r(rss, 256);
+  CHECK_FALSE(r.spend());
+  CHECK(r.reason() == "memory-limit");
+  CHECK(Limits{}.max_resident == default_max_memory());
+  CHECK(default_max_memory() >= (256ull << 20));
+
   Limits now;
   now.time_limit_s = 0.0;  // met at the first clock read, whatever the stride
   kit::Budget t(now, 256);

@@ -46,10 +46,15 @@ struct ParamSpec {
 
 using ParamValues = std::map<std::string, double>;  // every declared param, defaults filled in
 
+// The default memory cap: half of this machine's physical memory, at least
+// 256 MiB (8 GiB where the size cannot be read). docs/solvers.md "Limits".
+std::uint64_t default_max_memory();
+
 struct Limits {
   double time_limit_s = kInf;                 // wall clock, for users; tests use counts
   std::uint64_t max_states = 50'000'000;      // stored-state cap
-  std::uint64_t max_bytes = 8ull << 30;       // memory cap for the solver's tables
+  std::uint64_t max_bytes = default_max_memory();     // cap on the solver's own tables (counted)
+  std::uint64_t max_resident = default_max_memory();  // cap on the process's resident memory (measured)
   std::uint64_t max_expansions = UINT64_MAX;  // counted budget (deterministic)
 };
 
