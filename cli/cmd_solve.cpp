@@ -127,6 +127,7 @@ struct CheckArgs {
   std::string instance, plan;
   double tolerance = 0.05;          // scene checks only
   std::string rrt_iterations = "3000";
+  std::string rrt_max_iterations;   // default: 16 x --rrt-iterations
   std::string seed = "1";
   bool footprint = false;
   std::string report;
@@ -142,6 +143,12 @@ int run_scene_check(const CheckArgs& a) {
   std::uint64_t it = parse_count(a.rrt_iterations, "--rrt-iterations");
   if (it < 1 || it > 100000000) throw UsageError("--rrt-iterations must be in [1, 100000000], got " + a.rrt_iterations);
   opt.rrt_iterations = static_cast<unsigned>(it);
+  if (!a.rrt_max_iterations.empty()) {
+    std::uint64_t cap = parse_count(a.rrt_max_iterations, "--rrt-max-iterations");
+    if (cap < it || cap > 1600000000)
+      throw UsageError("--rrt-max-iterations must be in [--rrt-iterations, 1600000000], got " + a.rrt_max_iterations);
+    opt.rrt_max_iterations = static_cast<unsigned>(cap);
+  }
   std::uint64_t seed = parse_count(a.seed, "--seed");
   if (seed < 1 || seed > 4294967295ull) throw UsageError("--seed must be in [1, 4294967295] for the scene checker (OMPL seed), got " + a.seed);
   opt.seed = static_cast<std::uint32_t>(seed);
@@ -150,16 +157,20 @@ int run_scene_check(const CheckArgs& a) {
   if (!r.readable) throw InputError(r.message);
   if (!a.report.empty()) write_outputs({{a.report, scene_check::report_json(r)}});
   std::cout << scene_check::report_table(r) << std::flush;
-  if (!r.ok) {
+  if (r.verdict == scene_check::Verdict::invalid) {
     std::cout << "invalid: " << r.message << "\n";
     return kExitInvalid;
+  }
+  if (r.verdict == scene_check::Verdict::unconfirmed) {
+    std::cout << "unconfirmed: " << r.message << "\n";
+    return kExitUnconfirmed;
   }
   return kExitOk;
 }
 
 int run_check(const CheckArgs& a, CLI::App* sub) {
   if (declared_format(a.instance) == "crp-scene") return run_scene_check(a);
-  for (const char* o : {"--tolerance", "--rrt-iterations", "--seed", "--footprint", "--report"})
+  for (const char* o : {"--tolerance", "--rrt-iterations", "--rrt-max-iterations", "--seed", "--footprint", "--report"})
     if (sub->count(o)) throw UsageError(std::string(o) + " applies to crp-scene instances only");
   const std::string& instance = a.instance;
   const std::string& plan = a.plan;
@@ -235,9 +246,14 @@ void add_check(CLI::App& root, int* exit_code) {
   CLI::App* sub = root.add_subcommand("check", "replay a crp-plan against its instance (independent checker)");
   sub->add_option("INSTANCE", a->instance, "crp-abstract instance or crp-scene (JSON)")->required();
   sub->add_option("PLAN", a->plan, "crp-plan (JSON)")->required();
-  sub->add_option("--tolerance", a->tolerance, "scene: fail when RRT* is longer than a step's claim by more (relative)")
+  sub->add_option("--tolerance", a->tolerance,
+                  "scene: unconfirmed when RRT* and a step's claim differ by more (relative)")
       ->capture_default_str();
-  sub->add_option("--rrt-iterations", a->rrt_iterations, "scene: counted RRT* iterations per leg")->capture_default_str();
+  sub->add_option("--rrt-iterations", a->rrt_iterations, "scene: counted RRT* iterations of a leg's first attempt")
+      ->capture_default_str();
+  sub->add_option("--rrt-max-iterations", a->rrt_max_iterations,
+                  "scene: cap of one attempt; a leg without a path retries with doubled iterations up to it "
+                  "(default 16 x --rrt-iterations)");
   sub->add_option("--seed", a->seed, "scene: OMPL seed (stored in the report)")->capture_default_str();
   sub->add_flag("--footprint", a->footprint, "scene: also plan the rectangular robot.footprint in SE(2)");
   sub->add_option("--report", a->report, "scene: write the JSON report (every step, seed, options) here");

@@ -11,6 +11,7 @@
 #include "../../verify/scene_check/src/scene_model.hpp"
 #include "../../verify/scene_check/src/scene_rrt.hpp"
 
+#include <crp/error.hpp>
 #include <crp/geometry.hpp>
 
 #include <catch2/catch.hpp>
@@ -269,6 +270,7 @@ TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corr
   INFO(sc::report_table(ok));
   REQUIRE(ok.readable);
   CHECK(ok.ok);
+  CHECK(ok.verdict == sc::Verdict::valid);
   CHECK(ok.claimed_total == Approx(ok.replay_total).epsilon(1e-9));
   for (const auto& row : ok.steps) CHECK(row.rrt_cost >= 0);
 
@@ -276,6 +278,7 @@ TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corr
     sc::Report r = sc::check(scene_text.empty() ? st : scene_text, bad.dump(), quick());
     CHECK(r.readable);
     CHECK_FALSE(r.ok);
+    CHECK(r.verdict == sc::Verdict::invalid);  // exact geometry decides: never merely unconfirmed
     return r.message;
   };
   SECTION("path through an object") {
@@ -419,14 +422,18 @@ TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corr
     s["path_in"] = json::array({{e.x, e.y}, {off.x, off.y}, {b.x, b.y}});
     s["cost"] = s["cost"].get<double>() + new_len - old_len;
     bad["cost"] = bad["cost"].get<double>() + new_len - old_len;
+    // RRT*'s shorter leg keeps clearance r' (an exact witness): invalid, not unconfirmed.
     std::string m = rejected(bad);
-    CHECK(m.find("shorter path") != std::string::npos);
+    CHECK(m.find("shorter path_in") != std::string::npos);
+    CHECK(m.find("not a shortest path") != std::string::npos);
   }
 }
 
-TEST_CASE("scene_check cross-check: visibility cost <= RRT* cost, within a few percent", "[scene_check]") {
+TEST_CASE("scene_check cross-check: RRT* within a few percent of the visibility cost", "[scene_check]") {
   // Generated SRN scenes with an obstacle, two exits and Tetris pieces,
   // solved exactly; RRT* budget 3000 iterations per leg, within 2% asserted.
+  // RRT* plans the disc r (1 - 1e-6), so it may cut a corner closer than the
+  // visibility planner's circumscribing 16-gon: at most 1.3% of the arc.
   double worst = 0;
   int legs_replanned = 0;
   for (std::uint64_t seed : {2, 5, 6}) {  // seeds where the generator places the obstacle
@@ -448,7 +455,8 @@ TEST_CASE("scene_check cross-check: visibility cost <= RRT* cost, within a few p
     CHECK(rep.ok);
     for (const auto& row : rep.steps) {
       REQUIRE(row.rrt_cost >= 0);
-      if (!row.radius_reduced) CHECK(row.rrt_cost >= row.replay_length * (1 - 1e-9));
+      CHECK_FALSE(row.radius_reduced);  // the replay passed: both ends are clear by r
+      CHECK(row.rel_diff >= -0.013);
       CHECK(row.rel_diff <= 0.02);  // measured worst here: 0.17%
       worst = std::max(worst, row.rel_diff);
       if (row.rrt_iterations > 0) ++legs_replanned;
@@ -474,11 +482,11 @@ TEST_CASE("scene_check accepts astar plans of the authors' test cases (skips wit
     INFO(name << "\n" << sc::report_table(rep));
     CHECK(rep.ok);
     CHECK(rep.steps.size() == scene["objects"].size());
-    for (const auto& row : rep.steps) CHECK(row.rrt_cost >= row.replay_length * (1 - 1e-9));
+    for (const auto& row : rep.steps) CHECK(row.rrt_cost >= row.replay_length * (1 - 0.013));
   }
 }
 
-TEST_CASE("scene_check fails a step whose RRT* excess is above --tolerance", "[scene_check]") {
+TEST_CASE("scene_check: a step whose RRT* excess is above --tolerance is unconfirmed, not invalid", "[scene_check]") {
   crp::geo::SceneGenSpec spec;
   spec.setting = "SRN";
   spec.objects = 8;
@@ -494,6 +502,8 @@ TEST_CASE("scene_check fails a step whose RRT* excess is above --tolerance", "[s
   sc::Report rep = sc::check(scene.dump(), plan.dump(), o);
   INFO(sc::report_table(rep));
   CHECK_FALSE(rep.ok);
+  CHECK(rep.verdict == sc::Verdict::unconfirmed);
+  CHECK(rep.unconfirmed_steps > 0);
   CHECK(rep.message.find("raise --rrt-iterations") != std::string::npos);
   o.tolerance = 0.5;  // the same run passes with a loose tolerance
   CHECK(sc::check(scene.dump(), plan.dump(), o).ok);
@@ -530,7 +540,9 @@ TEST_CASE("scene_check report: seed and options stored, same seed same numbers",
   for (std::size_t i = 0; i < a.steps.size(); ++i) CHECK(a.steps[i].rrt_cost == b.steps[i].rrt_cost);
   json r = json::parse(sc::report_json(a));
   CHECK(r["seed"] == 42);
+  CHECK(r["verdict"] == "valid");
   CHECK(r["options"]["rrt_iterations"] == 1500);
+  CHECK(r["options"]["rrt_max_iterations"] == 16 * 1500);
   CHECK(r["steps"].size() == plan["steps"].size());
   CHECK(r["steps"][0].contains("rel_diff"));
   // Malformed inputs: unreadable, with the place named.
@@ -620,6 +632,7 @@ TEST_CASE("scene_check CLI: crp check on a scene, exit codes 0 / 1 / 3 / 2, JSON
   CHECK(run(s + " " + p + " --rrt-iterations 1500 --seed 5 --report " + rep) == 0);
   json r = json::parse(std::ifstream(rep));
   CHECK(r["ok"] == true);
+  CHECK(r["verdict"] == "valid");
   CHECK(r["seed"] == 5);
   CHECK(r["steps"].size() == 4);
   CHECK(run(s + " " + pb + " --rrt-iterations 1500") == 1);
@@ -627,4 +640,224 @@ TEST_CASE("scene_check CLI: crp check on a scene, exit codes 0 / 1 / 3 / 2, JSON
   CHECK(run(s + " " + p + " --seed 0") == 2);
   CHECK(run(s + " " + p + " --footprint") == 3);  // the scene has no robot.footprint
   CHECK(run(s + " " + p + " --tolerance -1") == 2);
+  CHECK(run(s + " " + p + " --rrt-iterations 10 --rrt-max-iterations 9") == 2);
+}
+
+namespace {
+
+double polyline(const json& pts) {
+  double s = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    s += std::hypot(pts[i][0].get<double>() - pts[i - 1][0].get<double>(), pts[i][1].get<double>() - pts[i - 1][1].get<double>());
+  return s;
+}
+
+// A 1000 x 1000 room cut by a bar (y 495..505) from x = 61 to the right wall:
+// the only way up is the 61-wide corridor along the left wall, narrower than
+// 2 r' = 61.18 and 1 wider than 2 r = 60. Object 'b' lies below the bar,
+// 'a' above it; exit S on the bottom wall.
+json wall_scene() {
+  json j = room();
+  j["name"] = "wall-corridor";
+  j["exits"] = {{{"name", "S"}, {"from", {10, 0}}, {"to", {210, 0}}}};
+  j["obstacles"] = {square_obstacle(61, 495, 1000, 505)};
+  j["objects"] = {rect("a", 220, 800, 145, 30, 0), rect("b", 600, 250, 145, 30, 0)};
+  return j;
+}
+
+json finger_at(double cx, double y0, double y1) { return {{cx - 13, y0}, {cx + 13, y0}, {cx + 13, y1}, {cx - 13, y1}}; }
+
+// A plan written by hand: 'b' straight from the exit, then 'a', whose legs
+// run up (and back down) the left wall at exactly the robot radius, x = 30,
+// from y = 150 to y = 560, through the corridor.
+json wall_plan() {
+  const json e = {110, 0};
+  json b{{"object", "b"}, {"option", 0}, {"enter", "S"}, {"leave", "S"}, {"base", {487, 250}},
+         {"grasp", {{"contacts", {{535, 235}, {535, 265}}}, {"fingers", {finger_at(535, 221, 235), finger_at(535, 265, 279)}}}}};
+  b["path_in"] = {e, b["base"]};
+  b["path_out"] = {b["base"], e};
+  json a{{"object", "a"}, {"option", 0}, {"enter", "S"}, {"leave", "S"}, {"base", {107, 800}},
+         {"grasp", {{"contacts", {{155, 785}, {155, 815}}}, {"fingers", {finger_at(155, 771, 785), finger_at(155, 815, 829)}}}}};
+  a["path_in"] = {e, {30, 150}, {30, 560}, a["base"]};
+  a["path_out"] = {a["base"], {30, 560}, {30, 150}, e};
+  json plan{{"format", "crp-plan"}, {"version", 1}, {"instance", "wall-corridor"}, {"solver", "hand"}, {"status", "feasible"}};
+  for (json* s : {&b, &a}) (*s)["cost"] = polyline((*s)["path_in"]) + polyline((*s)["path_out"]);
+  plan["steps"] = {b, a};
+  plan["cost"] = b["cost"].get<double>() + a["cost"].get<double>();
+  return plan;
+}
+
+int run_cli(const std::string& args, const std::string& out) {
+  int rc = std::system((std::string(CRP_BIN) + " check " + args + " >'" + out + "' 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST_CASE("scene_check: a leg along a wall at exactly the robot radius is valid (RRT* plans r, not r')", "[scene_check]") {
+  const json scene = wall_scene();
+  const json plan = wall_plan();
+  const sc::SScene ss = sc::read_scene_json(scene);
+  const sc::World w = sc::make_world(ss, {false, false});
+  const double r = 30, r_prime = r / std::cos(std::numbers::pi / 16);
+  // The claimed leg touches the wall's r-offset exactly, and no disc of radius
+  // r' fits anywhere across the corridor at the bar (the old RRT* radius).
+  CHECK(sc::clearance(w, {30, 500}) == Approx(r));
+  CHECK(sc::disc_segment_ok(w, {30, 150}, {30, 560}, r));
+  bool r_prime_fits = false;
+  for (double x = 0; x <= 61; x += 0.05) r_prime_fits = r_prime_fits || sc::disc_ok(w, {x, 500}, r_prime);
+  CHECK_FALSE(r_prime_fits);
+  const sc::Report rep = sc::check(scene.dump(), plan.dump(), sc::Options{});  // default seed and settings
+  INFO(sc::report_table(rep));
+  REQUIRE(rep.readable);
+  CHECK(rep.verdict == sc::Verdict::valid);
+  CHECK(rep.ok);
+  CHECK(rep.rrt_radius == Approx(r * (1 - sc::kRrtSlack)));
+  REQUIRE(rep.steps.size() == 2);
+  const sc::StepRow& a = rep.steps[1];
+  CHECK(a.status == "ok");
+  CHECK(a.rrt_cost > 0);
+  CHECK(a.rrt_iterations > 0);  // planned (no straight line passes the bar)
+  CHECK_FALSE(a.rrt_budget_exhausted);
+  CHECK(a.rrt_leg_in.seeds.size() == a.rrt_leg_in.attempts.size());
+  // RRT* went through the corridor: its path is no longer than the claim's (within tolerance).
+  CHECK(std::abs(a.rel_diff) <= 0.05);
+}
+
+TEST_CASE("scene_check: an RRT* budget too small for a detour is unconfirmed (exit 5), never invalid", "[scene_check]") {
+  const json scene = wall_scene();
+  const json plan = wall_plan();
+  sc::Options o;
+  o.rrt_iterations = 1;
+  o.rrt_max_iterations = 1;
+  const sc::Report rep = sc::check(scene.dump(), plan.dump(), o);
+  INFO(sc::report_table(rep));
+  REQUIRE(rep.readable);
+  CHECK(rep.verdict == sc::Verdict::unconfirmed);
+  CHECK_FALSE(rep.ok);
+  CHECK(rep.unconfirmed_steps == 1);
+  CHECK(rep.message.find("steps[1] (object 'a')") != std::string::npos);
+  CHECK(rep.message.find("found no path_in") != std::string::npos);
+  REQUIRE(rep.steps.size() == 2);
+  CHECK(rep.steps[0].status == "ok");  // 'b': a straight leg, RRT* not needed
+  CHECK(rep.steps[1].status == "unconfirmed");
+  CHECK(rep.steps[1].rrt_budget_exhausted);
+  CHECK(rep.steps[1].rrt_leg_in.attempts == std::vector<unsigned>{1});
+  const json rj = json::parse(sc::report_json(rep));
+  CHECK(rj["verdict"] == "unconfirmed");
+  CHECK(rj["ok"] == false);
+  CHECK(rj["steps"][1]["status"] == "unconfirmed");
+  CHECK(rj["steps"][1]["rrt_budget_exhausted"] == true);
+  // A corrupted cost on the same plan is still invalid: exact geometry comes first.
+  json bad = plan;
+  bad["steps"][1]["cost"] = bad["steps"][1]["cost"].get<double>() + 1;
+  bad["cost"] = bad["cost"].get<double>() + 1;
+  const sc::Report worse = sc::check(scene.dump(), bad.dump(), o);
+  CHECK(worse.verdict == sc::Verdict::invalid);
+  CHECK(worse.message.find("is not travel") != std::string::npos);
+}
+
+TEST_CASE("scene_check growing budget: doubling from --rrt-iterations to the cap, fresh recorded seeds", "[scene_check]") {
+  std::vector<unsigned> asked;
+  auto never = [&](unsigned n) {
+    asked.push_back(n);
+    sc::LegResult r;
+    r.iterations = n;
+    return r;
+  };
+  const sc::LegResult none = sc::plan_growing(sc::Budget{3000, 20000, 7}, never);
+  CHECK(asked == std::vector<unsigned>{3000, 6000, 12000, 20000});
+  CHECK(none.attempts == asked);
+  CHECK(none.iterations == 41000);
+  CHECK(none.exhausted);
+  REQUIRE(none.seeds.size() == 4);
+  CHECK(none.seeds[0] == 7);  // attempt 0 keeps the leg's seed
+  for (std::size_t k = 1; k < 4; ++k) CHECK(none.seeds[k] == sc::attempt_seed(7, static_cast<unsigned>(k)));
+  CHECK(none.seeds[1] != none.seeds[2]);
+  asked.clear();
+  auto third = [&](unsigned n) {
+    asked.push_back(n);
+    sc::LegResult r;
+    r.iterations = n;
+    r.found = asked.size() == 3;
+    return r;
+  };
+  const sc::LegResult found = sc::plan_growing(sc::Budget{100, 1600, 7}, third);
+  CHECK(found.found);
+  CHECK_FALSE(found.exhausted);
+  CHECK(found.attempts == std::vector<unsigned>{100, 200, 400});
+  // Deterministic in the seed: the same check twice gives the same attempts, seeds and costs.
+  sc::Options o;
+  o.rrt_iterations = 200;
+  o.rrt_max_iterations = 3200;
+  const sc::Report x = sc::check(wall_scene().dump(), wall_plan().dump(), o);
+  const sc::Report y = sc::check(wall_scene().dump(), wall_plan().dump(), o);
+  REQUIRE(x.steps.size() == 2);
+  REQUIRE(y.steps.size() == 2);
+  CHECK(x.steps[1].rrt_leg_in.seeds == y.steps[1].rrt_leg_in.seeds);
+  CHECK(x.steps[1].rrt_leg_out.attempts == y.steps[1].rrt_leg_out.attempts);
+  CHECK(x.steps[1].rrt_cost == y.steps[1].rrt_cost);
+  CHECK(x.steps[1].rrt_leg_in.attempts.front() == 200);
+}
+
+TEST_CASE("scene_check: a plan claiming infeasible is unconfirmed; unknown claims nothing", "[scene_check]") {
+  const std::string scene = wall_scene().dump();
+  json inf{{"format", "crp-plan"}, {"version", 1}, {"instance", "wall-corridor"}, {"status", "infeasible"}};
+  const sc::Report r = sc::check(scene, inf.dump(), sc::Options{});
+  REQUIRE(r.readable);
+  CHECK(r.verdict == sc::Verdict::unconfirmed);
+  CHECK(r.message.find("cannot prove infeasibility") != std::string::npos);
+  CHECK(r.steps.empty());
+  json unk = inf;
+  unk["status"] = "unknown";
+  CHECK(sc::check(scene, unk.dump(), sc::Options{}).verdict == sc::Verdict::valid);
+  // What can be checked still is: the scene's name, and no cost or steps with the claim.
+  json other = inf;
+  other["instance"] = "another-scene";
+  const sc::Report ro = sc::check(scene, other.dump(), sc::Options{});
+  CHECK(ro.verdict == sc::Verdict::invalid);
+  CHECK(ro.message.find("another-scene") != std::string::npos);
+  json costed = inf;
+  costed["cost"] = 3;
+  CHECK(sc::check(scene, costed.dump(), sc::Options{}).verdict == sc::Verdict::invalid);
+  json stepped = wall_plan();
+  stepped["status"] = "infeasible";
+  CHECK(sc::check(scene, stepped.dump(), sc::Options{}).verdict == sc::Verdict::invalid);
+  json solved = inf;
+  solved["status"] = "optimal";
+  CHECK(sc::check(scene, solved.dump(), sc::Options{}).verdict == sc::Verdict::invalid);
+}
+
+TEST_CASE("scene_check CLI: valid 0, unconfirmed 5 (budget too small, infeasible claim), invalid 1", "[scene_check]") {
+  const std::string dir = std::string(CRP_TEST_TMP) + "/scene_check_cli5_" + std::to_string(::getpid());
+  std::system(("mkdir -p '" + dir + "'").c_str());
+  auto write = [&](const std::string& name, const json& j) {
+    std::ofstream(dir + "/" + name) << j.dump(2);
+    return dir + "/" + name;
+  };
+  const std::string s = write("wall.json", wall_scene()), p = write("wall-plan.json", wall_plan());
+  json inf{{"format", "crp-plan"}, {"version", 1}, {"instance", "wall-corridor"}, {"status", "infeasible"}};
+  const std::string pi = write("inf.json", inf);
+  json bad = wall_plan();
+  bad["steps"][1]["path_in"][1] = {20, 150};  // closer than r to the left wall
+  const std::string pb = write("bad.json", bad);
+  const std::string out = dir + "/out.txt", rep = dir + "/report.json";
+  CHECK(run_cli(s + " " + p, out) == crp::kExitOk);
+  CHECK(slurp(out).find("\nvalid status=feasible") != std::string::npos);
+  CHECK(run_cli(s + " " + p + " --rrt-iterations 1 --rrt-max-iterations 1 --report " + rep, out) == crp::kExitUnconfirmed);
+  CHECK(slurp(out).find("\nunconfirmed: steps[1] (object 'a'): RRT*") != std::string::npos);
+  const json r = json::parse(std::ifstream(rep));
+  CHECK(r["verdict"] == "unconfirmed");
+  CHECK(r["options"]["rrt_max_iterations"] == 1);
+  CHECK(run_cli(s + " " + pi, out) == crp::kExitUnconfirmed);
+  CHECK(slurp(out).find("unconfirmed: the plan claims infeasible") != std::string::npos);
+  CHECK(run_cli(s + " " + pb + " --rrt-iterations 1 --rrt-max-iterations 1", out) == crp::kExitInvalid);
+  CHECK(slurp(out).find("invalid: steps[1] (object 'a'): path_in segment 0") != std::string::npos);
 }

@@ -160,8 +160,11 @@ TEST_CASE("geometric: two exits, RRT* finds no path round the bent wall (a findi
   CHECK(crp::scene_check::check(sb.scene.dump(), plan, co).ok);
   co.replan = true;
   co.rrt_iterations = 1500;
+  co.rrt_max_iterations = 1500;  // one attempt: the doubling would not find them either (docs/reduction.md)
   const auto rep = crp::scene_check::check(sb.scene.dump(), plan, co);
   CHECK_FALSE(rep.ok);
+  // The exact replay passed: a sampling planner's failure leaves it unconfirmed, not invalid.
+  CHECK(rep.verdict == crp::scene_check::Verdict::unconfirmed);
   CHECK(rep.message.find("RRT* found no path") != std::string::npos);
 }
 

@@ -27,6 +27,10 @@ inline constexpr int kExitInvalid = 1;   // crp check: invalid plan; crp verify:
 inline constexpr int kExitUsage = 2;     // bad command line
 inline constexpr int kExitInput = 3;     // unreadable or malformed input, or an output that cannot be written
 inline constexpr int kExitInternal = 4;  // an unexpected exception (a bug)
+// crp check on a scene: exact replay found nothing wrong, but the RRT*
+// cross-check could not confirm it (no path within the budget, a cost outside
+// the tolerance without an exact witness, a claim of infeasibility).
+inline constexpr int kExitUnconfirmed = 5;
 inline constexpr int kExitSat = 10;      // crp mpsat solve: satisfiable (SAT-competition convention)
 inline constexpr int kExitUnsat = 20;    // crp mpsat solve: unsatisfiable
 

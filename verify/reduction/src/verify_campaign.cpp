@@ -220,6 +220,8 @@ CampaignResult geometric_campaign(const CampaignSpec& a, const CampaignIO& io, c
   CampaignResult r;
   r.summary = run.summary;
   r.report_json = run.report;
+  // Unconfirmed scene checks (exact replay passed, RRT* did not confirm) are
+  // counted in the summary and report, and do not fail a claim: exit 0.
   r.passed = run.fail == 0 && run.unknown == 0;
   return r;
 }

@@ -235,10 +235,12 @@ GeoVerdict forward_plans(const mpsat::Formula& f, const GeoOptions& opt, const g
     add_prefixes(sp.num_objects(), fr.steps, states);
     c.forward_max_cost = std::max(c.forward_max_cost, fr.cost);
     c.forward_max_replay = std::max(c.forward_max_replay, rep.replay_total);
-    if (!rep.ok) {
+    if (rep.verdict == scene_check::Verdict::invalid) {
       c.bad_plan_json = pj.dump(1);
       return geo_failed("forward", "the scene checker rejects Lemma 1's plan of [" + assignment_text(a) + "]: " + rep.message);
     }
+    // Exact replay passed, only RRT* disagrees: the claim stands, counted apart (docs/replay-checker.md).
+    if (rep.verdict == scene_check::Verdict::unconfirmed && c.unconfirmed++ == 0) c.unconfirmed_message = rep.message;
     if (fr.cost > T + tol || rep.replay_total > T + tol) {
       c.bad_plan_json = pj.dump(1);
       return geo_failed("forward", "Lemma 1's plan of [" + assignment_text(a) + "] costs " + num(fr.cost) + " (replayed " +
@@ -424,6 +426,8 @@ std::string geo_check_json(const GeoCheck& c) {
   j["gadget_vars"] = c.gadget_vars;
   j["gadget_clauses"] = c.gadget_clauses;
   j["models_checked"] = c.models_checked;
+  j["unconfirmed"] = c.unconfirmed;
+  if (!c.unconfirmed_message.empty()) j["unconfirmed_message"] = c.unconfirmed_message;
   j["forward_max_cost"] = c.forward_max_cost;
   j["forward_max_replay"] = c.forward_max_replay;
   j["expanded"] = c.expanded;
@@ -497,6 +501,7 @@ GeoRun run_geometric(const std::vector<GeoItem>& items, const std::vector<int>& 
       row["dimacs"] = mpsat::to_dimacs(it.f);
       rows.push_back(row);
       if (c.outcome == Outcome::pass) ++run.pass;
+      run.unconfirmed += c.unconfirmed;
       if (c.outcome == Outcome::unknown) ++run.unknown;
       if (c.outcome != Outcome::unknown) (c.sat ? run.sat : run.unsat)++;
       max_dev = std::max(max_dev, c.abstraction.max_deviation);
@@ -521,7 +526,7 @@ GeoRun run_geometric(const std::vector<GeoItem>& items, const std::vector<int>& 
   std::ostringstream os;
   os << "verify reduction --geometric: " << items.size() << " formulas x " << exits.size() << " exit counts: " << run.pass
      << " pass, " << run.fail << " fail, " << run.unknown << " unknown; " << run.sat << " SAT, " << run.unsat
-     << " UNSAT; " << secs_all << " s\n"
+     << " UNSAT; " << run.unconfirmed << " scene checks unconfirmed (RRT* only, not failures); " << secs_all << " s\n"
      << "  smallest margin: SAT T_geo - OPT = " << (std::isfinite(min_sat_margin) ? num(min_sat_margin) : "-")
      << ", UNSAT OPT - T_geo = " << (std::isfinite(min_unsat_margin) ? num(min_unsat_margin) : "-") << "\n"
      << "  abstraction check: largest cost deviation " << num(max_dev) << "; one-sided moves: " << scene_only
@@ -537,7 +542,8 @@ GeoRun run_geometric(const std::vector<GeoItem>& items, const std::vector<int>& 
                      {"rrt_iterations", base.replay.rrt_iterations}, {"replay_seed", base.replay.seed},
                      {"robot_radius", base.scene.robot_radius}, {"random_states", base.random_states},
                      {"max_states", base.limits.max_states}};
-  rep["counts"] = {{"pass", run.pass}, {"fail", run.fail}, {"unknown", run.unknown}, {"sat", run.sat}, {"unsat", run.unsat}};
+  rep["counts"] = {{"pass", run.pass}, {"fail", run.fail},   {"unknown", run.unknown},
+                   {"sat", run.sat},   {"unsat", run.unsat}, {"unconfirmed", run.unconfirmed}};
   rep["abstraction"] = {{"max_deviation", max_dev}, {"scene_only", scene_only}, {"abstract_only", abstract_only},
                         {"undominated", undominated}};
   rep["margins"] = {{"sat_min", std::isfinite(min_sat_margin) ? json(min_sat_margin) : json(nullptr)},

@@ -21,6 +21,7 @@
 #include <iomanip>
 #include <numbers>
 #include <sstream>
+#include <tuple>
 
 namespace crp::scene_check {
 
@@ -289,22 +290,34 @@ Inputs read_inputs(const std::string& scene_text, const std::string& plan_text, 
   return in;
 }
 
-// The plan's top level (docs/formats.md, crp-plan): format, status, steps,
-// cost. Returns false when there is nothing to replay (rep.message says why).
-bool read_plan_header(const json& pdoc, Report& rep) {
+// The plan's top level (docs/formats.md, crp-plan): format, instance,
+// status, steps, cost. Returns false when there is nothing to replay: a plan
+// without steps gets its verdict here (docs/replay-checker.md, "Plans
+// without steps"), an inconsistent one its failure in rep.message.
+bool read_plan_header(const json& pdoc, const SScene& s, Report& rep) {
   if (!pdoc.is_object()) unreadable("(document)", "a crp-plan must be a JSON object");
   if (!pdoc.contains("format") || pdoc["format"] != "crp-plan") unreadable("format", "expected \"crp-plan\"");
   if (!pdoc.contains("status") || !pdoc["status"].is_string()) unreadable("status", "missing or not a string");
   const std::string status = pdoc["status"].get<std::string>();
   if (status != "optimal" && status != "feasible" && status != "infeasible" && status != "unknown")
     unreadable("status", "must be one of optimal, feasible, infeasible, unknown; got '" + status + "'");
-  if (!pdoc.contains("steps")) {
-    rep.message = "plan has status '" + status +
-                  "' and no steps: the scene checker replays steps and cannot confirm a claim of infeasibility";
+  rep.status = status;
+  if (pdoc.contains("instance") && !pdoc["instance"].is_string()) unreadable("instance", "must be a string");
+  const std::string named = pdoc.value("instance", std::string());
+  if (!named.empty() && !s.name.empty() && named != s.name) {
+    rep.message = "plan names instance '" + named + "', the scene is '" + s.name + "'";
     return false;
   }
+  const bool solved = status == "optimal" || status == "feasible";
+  if (!pdoc.contains("steps")) {
+    if (solved) rep.message = "plan has status '" + status + "' but no steps";
+    else if (pdoc.contains("cost")) rep.message = "plan has status '" + status + "' and a cost: cost goes with steps";
+    else if (status == "infeasible")
+      rep.unconfirmed_message = "the plan claims infeasible; the checker cannot prove infeasibility (it replays steps)";
+    return false;  // status unknown, no steps, no cost: the plan claims nothing (valid)
+  }
   if (!pdoc["steps"].is_array()) unreadable("steps", "must be an array");
-  if (status != "optimal" && status != "feasible") {
+  if (!solved) {
     rep.message = "a plan with steps must have status optimal or feasible, not '" + status + "'";
     return false;
   }
@@ -321,16 +334,18 @@ struct Replay {
   const SScene& s;
   const Options& opt;
   Report& rep;
-  double r = 0, r_prime = 0, tol = 0;  // disc radius r, RRT*'s r', point tolerance
+  double r = 0, r_rrt = 0, r_prime = 0, tol = 0;  // disc radius r, RRT*'s radius, witness radius r', point tolerance
   std::vector<bool> removed;
   int cur = 0;
   double step_sum = 0;
 
   Replay(const SScene& scene, const Options& o, Report& report) : s(scene), opt(o), rep(report) {
     r = s.disc_radius();
+    r_rrt = r * (1 - kRrtSlack);
     r_prime = r / std::cos(std::numbers::pi / s.disc_sides);
     rep.radius = r;
-    rep.rrt_radius = r_prime;
+    rep.rrt_radius = r_rrt;
+    rep.witness_radius = r_prime;
     tol = 1e-6 * s.scale;
     removed.assign(s.objects.size(), false);
     cur = s.start;
@@ -339,7 +354,17 @@ struct Replay {
   void fail(StepRow& row, const std::string& msg) {
     row.status = "FAIL";
     if (row.message.empty()) row.message = msg;
-    if (rep.message.empty()) rep.message = "steps[" + std::to_string(row.index) + "] (object '" + row.object + "'): " + msg;
+    if (rep.message.empty()) rep.message = where(row) + msg;
+  }
+  // Only the RRT* cross-check disagrees: the row is unconfirmed (unless it failed).
+  void unconfirm(StepRow& row, const std::string& msg) {
+    if (row.status == "FAIL") return;
+    row.status = "unconfirmed";
+    if (row.message.empty()) row.message = msg;
+    if (rep.unconfirmed_message.empty()) rep.unconfirmed_message = where(row) + msg;
+  }
+  static std::string where(const StepRow& row) {
+    return "steps[" + std::to_string(row.index) + "] (object '" + row.object + "'): ";
   }
 };
 
@@ -363,10 +388,20 @@ void check_step(const Replay& rp, const StepInput& st, const StepRow& row, const
 
 // ---------------------------------------------------- RRT* re-planning ---
 
-// RRT*'s disc legs against the claim (docs/replay-checker.md, "Tolerance"):
-// shorter than the claim is a FAIL (not a shortest path) unless RRT* ran
-// with a reduced radius, longer by more than --tolerance is a FAIL.
-void judge_rrt(Replay& rp, StepRow& row, const LegResult& lin, const LegResult& lout) {
+// A leg RRT* found strictly shorter than the claimed one, and clear of
+// every obstacle by r' (so inside the visibility planner's free space):
+// an exact witness that the claimed path is not a shortest path.
+bool shorter_witness(const Replay& rp, const World& w, const LegResult& leg, double claimed) {
+  if (!(leg.length < claimed - kShorterRel * std::max(1.0, claimed))) return false;
+  for (std::size_t i = 1; i < leg.path.size(); ++i)
+    if (!disc_segment_ok(w, leg.path[i - 1], leg.path[i], rp.r_prime)) return false;
+  return true;
+}
+
+// RRT*'s disc legs against the claim (docs/replay-checker.md, "Verdicts"):
+// a shorter leg with clearance r' is an exact witness (FAIL); otherwise a
+// difference beyond --tolerance, either way, is unconfirmed.
+void judge_rrt(Replay& rp, StepRow& row, const StepInput& st, const World& w, const LegResult& lin, const LegResult& lout) {
   for (P q : lin.path) row.rrt_path_in.push_back({q.x, q.y});
   for (P q : lout.path) row.rrt_path_out.push_back({q.x, q.y});
   row.rrt_in = lin.length;
@@ -376,65 +411,70 @@ void judge_rrt(Replay& rp, StepRow& row, const LegResult& lin, const LegResult& 
   row.rel_diff = row.replay_length > 0 ? row.diff / row.replay_length : 0.0;
   rp.rep.max_rel_diff = std::max(rp.rep.max_rel_diff, row.rel_diff);
   rp.rep.rrt_total += row.travel + row.rrt_cost;
-  if (row.rel_diff < -kShorterRel) {
-    std::string m = "RRT* found a shorter path (" + num(row.rrt_cost) + " < " + num(row.replay_length) + ")";
-    if (row.radius_reduced) {
-      row.status = "warn";
-      row.message = m + "; RRT* ran with radius " + num(row.rrt_radius) + " < r' " + num(rp.r_prime) +
-                    " (an endpoint is that close to an obstacle), so this is not a proof";
-    } else {
-      rp.fail(row, m + ": the claimed path is not a shortest path");
+  const double claimed_in = polyline_length(st.in), claimed_out = polyline_length(st.out);
+  for (const auto& [leg, claimed, name] : {std::tuple{&lin, claimed_in, "path_in"}, std::tuple{&lout, claimed_out, "path_out"}})
+    if (shorter_witness(rp, w, *leg, claimed)) {
+      rp.fail(row, std::string("RRT* found a shorter ") + name + " (" + num(leg->length) + " < " + num(claimed) +
+                       ") that keeps clearance r' " + num(rp.r_prime) +
+                       " (inside the visibility planner's free space): the claimed path is not a shortest path");
+      return;
     }
-  } else if (row.rel_diff > rp.opt.tolerance) {
-    rp.fail(row, "RRT* is longer than the claim by " + num(100 * row.rel_diff) + "% > --tolerance " +
-                     num(100 * rp.opt.tolerance) + "%: either the claimed cost is wrong or RRT* did not converge "
-                     "(raise --rrt-iterations)");
-  } else if (row.radius_reduced) {
-    row.status = "warn";
-    row.message = "RRT* ran with radius " + num(row.rrt_radius) + " < r' " + num(rp.r_prime) +
-                  " (an endpoint is closer than r' to an obstacle)";
-  }
+  const std::string pct = num(100 * std::abs(row.rel_diff)) + "% > --tolerance " + num(100 * rp.opt.tolerance) + "%";
+  if (row.rel_diff < -rp.opt.tolerance)
+    rp.unconfirm(row, "RRT* found a path shorter than the claim by " + pct + ", clear by r but not by r' " +
+                          num(rp.r_prime) + ": no proof either way");
+  else if (row.rel_diff > rp.opt.tolerance)
+    rp.unconfirm(row, "RRT* is longer than the claim by " + pct +
+                          ": the claimed path was replayed exactly, so RRT* did not converge (raise --rrt-iterations)");
 }
 
 // The rectangle in SE(2) (--footprint, docs/replay-checker.md): both legs
 // again, reported beside the disc's cost.
 void replan_footprint(Replay& rp, StepRow& row, const StepInput& st, const World& w, P a, P b) {
   const P fp = *rp.s.footprint;
-  seed_ompl(leg_seed(rp.opt.seed, row.index, 2));
-  LegResult qin = plan_rect(w, a, st.base, fp.x, fp.y, rp.opt.rrt_iterations);
-  seed_ompl(leg_seed(rp.opt.seed, row.index, 3));
-  LegResult qout = plan_rect(w, st.base, b, fp.x, fp.y, rp.opt.rrt_iterations);
+  const unsigned it = rp.opt.rrt_iterations, cap = rp.opt.max_iterations();
+  LegResult qin = plan_growing(Budget{it, cap, leg_seed(rp.opt.seed, row.index, 2)},
+                               [&](unsigned n) { return plan_rect(w, a, st.base, fp.x, fp.y, n); });
+  LegResult qout = plan_growing(Budget{it, cap, leg_seed(rp.opt.seed, row.index, 3)},
+                                [&](unsigned n) { return plan_rect(w, st.base, b, fp.x, fp.y, n); });
   if (!qin.found || !qout.found) {
-    rp.fail(row, std::string("the SE(2) rectangle planner found no ") + (qin.found ? "path_out" : "path_in") +
-                     " where the disc path exists: " + (qin.found ? qout.note : qin.note) + " (planner failure)");
+    rp.unconfirm(row, std::string("the SE(2) rectangle planner found no ") + (qin.found ? "path_out" : "path_in") +
+                          ": " + (qin.found ? qout.note : qin.note) + " (a sampling planner's failure proves nothing)");
   } else {
     row.rect_cost = qin.length + qout.length;
     row.rect_rel_diff = row.replay_length > 0 ? (row.rect_cost - row.replay_length) / row.replay_length : 0.0;
   }
 }
 
-// Both legs of a replayed step re-planned with OMPL RRT* (scene_rrt.cpp).
+LegRun leg_run(const LegResult& l) { return LegRun{l.iterations, l.attempts, l.seeds, l.exhausted}; }
+
+// Both legs of a replayed step re-planned with OMPL RRT* (scene_rrt.cpp),
+// each with the growing budget (docs/replay-checker.md, "Budget").
 void replan_step(Replay& rp, StepRow& row, const StepInput& st, const World& w) {
   const SScene& s = rp.s;
   const P a = s.exits[st.enter].mid(), b = s.exits[st.leave].mid();
-  // RRT* uses r' so that its free space lies inside the visibility
-  // planner's (grown by the circumscribing polygon); an endpoint closer
-  // than r' to an obstacle forces the radius down to its clearance.
-  const double r_in = std::min({rp.r_prime, clearance(w, a), clearance(w, st.base)});
-  const double r_out = std::min({rp.r_prime, clearance(w, st.base), clearance(w, b)});
+  // RRT* uses r (1 - kRrtSlack): the replay has just shown every point of
+  // the claimed paths (ends included) clear by r (1 - kSlack), so they lie
+  // in RRT*'s free space. The min with the ends' clearance is a guard only.
+  const double r_in = std::min({rp.r_rrt, clearance(w, a), clearance(w, st.base)});
+  const double r_out = std::min({rp.r_rrt, clearance(w, st.base), clearance(w, b)});
   row.rrt_radius = std::min(r_in, r_out);
-  row.radius_reduced = row.rrt_radius < rp.r_prime * (1 - 1e-12);
-  seed_ompl(leg_seed(rp.opt.seed, row.index, 0));
-  LegResult lin = plan_disc(w, a, st.base, r_in, rp.opt.rrt_iterations);
-  seed_ompl(leg_seed(rp.opt.seed, row.index, 1));
-  LegResult lout = plan_disc(w, st.base, b, r_out, rp.opt.rrt_iterations);
+  row.radius_reduced = row.rrt_radius < rp.r_rrt * (1 - 1e-12);
+  const unsigned it = rp.opt.rrt_iterations, cap = rp.opt.max_iterations();
+  LegResult lin = plan_growing(Budget{it, cap, leg_seed(rp.opt.seed, row.index, 0)},
+                               [&](unsigned n) { return plan_disc(w, a, st.base, r_in, n); });
+  LegResult lout = plan_growing(Budget{it, cap, leg_seed(rp.opt.seed, row.index, 1)},
+                                [&](unsigned n) { return plan_disc(w, st.base, b, r_out, n); });
   row.rrt_iterations = lin.iterations + lout.iterations;
+  row.rrt_leg_in = leg_run(lin);
+  row.rrt_leg_out = leg_run(lout);
+  row.rrt_budget_exhausted = lin.exhausted || lout.exhausted;
   if (!lin.found || !lout.found) {
-    rp.fail(row, "RRT* (disc radius " + num(row.rrt_radius) + ") found no " + (lin.found ? "path_out" : "path_in") +
-                     " where the claimed path exists: " + (lin.found ? lout.note : lin.note) +
-                     " (planner failure, or raise --rrt-iterations)");
+    rp.unconfirm(row, "RRT* (disc radius " + num(row.rrt_radius) + ") found no " + (lin.found ? "path_out" : "path_in") +
+                          ": " + (lin.found ? lout.note : lin.note) +
+                          "; the claimed path was replayed exactly (raise --rrt-max-iterations)");
   } else {
-    judge_rrt(rp, row, lin, lout);
+    judge_rrt(rp, row, st, w, lin, lout);
   }
   if (rp.opt.footprint && s.footprint && lin.found && lout.found) replan_footprint(rp, row, st, w, a, b);
 }
@@ -511,17 +551,32 @@ Report run(const std::string& scene_text, const std::string& plan_text, const Op
   rep.options = opt;
   rep.seed = opt.seed;
   const Inputs in = read_inputs(scene_text, plan_text, opt);
-  if (!read_plan_header(in.plan, rep)) return rep;
-  Replay rp(in.scene, opt, rep);
-  const json& steps = in.plan["steps"];
-  for (std::size_t i = 0; i < steps.size(); ++i)
-    if (!replay_step(rp, steps[i], i)) break;
-  check_totals(rp, in.plan);
-  rep.ok = rep.message.empty();
+  if (read_plan_header(in.plan, in.scene, rep)) {
+    Replay rp(in.scene, opt, rep);
+    const json& steps = in.plan["steps"];
+    for (std::size_t i = 0; i < steps.size(); ++i)
+      if (!replay_step(rp, steps[i], i)) break;
+    check_totals(rp, in.plan);
+  }
+  for (const auto& row : rep.steps) rep.unconfirmed_steps += row.status == "unconfirmed";
+  // Exact geometry decides invalid; RRT* alone can only leave it unconfirmed.
+  if (!rep.message.empty()) rep.verdict = Verdict::invalid;
+  else if (!rep.unconfirmed_message.empty()) rep.verdict = Verdict::unconfirmed, rep.message = rep.unconfirmed_message;
+  else rep.verdict = Verdict::valid;
+  rep.ok = rep.verdict == Verdict::valid;
   return rep;
 }
 
 }  // namespace
+
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::valid: return "valid";
+    case Verdict::unconfirmed: return "unconfirmed";
+    case Verdict::invalid: break;
+  }
+  return "invalid";
+}
 
 Report check(const std::string& scene_json, const std::string& plan_json, const Options& opt) {
   auto t0 = std::chrono::steady_clock::now();
@@ -574,55 +629,72 @@ Report check_files(const std::string& scene_path, const std::string& plan_path, 
   return rep;
 }
 
+namespace {
+
+json leg_json(const LegRun& l) {
+  return {{"iterations", l.iterations}, {"attempts", l.attempts}, {"seeds", l.seeds}, {"exhausted", l.exhausted}};
+}
+
+json row_json(const StepRow& s) {
+  json x{{"index", s.index},         {"object", s.object},
+         {"enter", s.enter},         {"leave", s.leave},
+         {"claimed_cost", s.claimed_cost}, {"travel", s.travel},
+         {"replay_length", s.replay_length}, {"status", s.status},
+         {"message", s.message}};
+  if (s.rrt_cost >= 0 || s.rrt_iterations > 0) {
+    x["rrt_iterations"] = s.rrt_iterations;
+    x["rrt_budget_exhausted"] = s.rrt_budget_exhausted;
+    x["rrt_in_run"] = leg_json(s.rrt_leg_in);
+    x["rrt_out_run"] = leg_json(s.rrt_leg_out);
+    x["rrt_radius"] = s.rrt_radius;
+    x["radius_reduced"] = s.radius_reduced;
+  }
+  if (s.rrt_cost >= 0) {
+    x["rrt_in"] = s.rrt_in;
+    x["rrt_out"] = s.rrt_out;
+    x["rrt_cost"] = s.rrt_cost;
+    x["diff"] = s.diff;
+    x["rel_diff"] = s.rel_diff;
+    x["rrt_path_in"] = s.rrt_path_in;
+    x["rrt_path_out"] = s.rrt_path_out;
+  }
+  if (s.rect_cost >= 0) {
+    x["rect_cost"] = s.rect_cost;
+    x["rect_rel_diff"] = s.rect_rel_diff;
+  }
+  return x;
+}
+
+}  // namespace
+
 std::string report_json(const Report& r) {
   json j;
   j["format"] = "crp-scene-check";
   j["version"] = 1;
   j["readable"] = r.readable;
+  j["verdict"] = r.readable ? verdict_name(r.verdict) : "unreadable";
   j["ok"] = r.ok;
   j["message"] = r.message;
+  j["unconfirmed_steps"] = r.unconfirmed_steps;
+  j["unconfirmed_message"] = r.unconfirmed_message;
+  j["status"] = r.status;
   j["seed"] = r.seed;
   j["options"] = {{"tolerance", r.options.tolerance},
                   {"rrt_iterations", r.options.rrt_iterations},
+                  {"rrt_max_iterations", r.options.max_iterations()},
                   {"seed", r.options.seed},
                   {"footprint", r.options.footprint},
                   {"replan", r.options.replan}};
   j["radius"] = r.radius;
   j["rrt_radius"] = r.rrt_radius;
+  j["witness_radius"] = r.witness_radius;
   j["claimed_total"] = r.claimed_total;
   j["replay_total"] = r.replay_total;
   j["rrt_total"] = r.rrt_total;
   j["max_rel_diff"] = r.max_rel_diff;
   j["time_s"] = r.time_s;
   json rows = json::array();
-  for (const auto& s : r.steps) {
-    json x{{"index", s.index},
-           {"object", s.object},
-           {"enter", s.enter},
-           {"leave", s.leave},
-           {"claimed_cost", s.claimed_cost},
-           {"travel", s.travel},
-           {"replay_length", s.replay_length},
-           {"status", s.status},
-           {"message", s.message}};
-    if (s.rrt_cost >= 0) {
-      x["rrt_in"] = s.rrt_in;
-      x["rrt_out"] = s.rrt_out;
-      x["rrt_cost"] = s.rrt_cost;
-      x["diff"] = s.diff;
-      x["rel_diff"] = s.rel_diff;
-      x["rrt_radius"] = s.rrt_radius;
-      x["radius_reduced"] = s.radius_reduced;
-      x["rrt_iterations"] = s.rrt_iterations;
-      x["rrt_path_in"] = s.rrt_path_in;
-      x["rrt_path_out"] = s.rrt_path_out;
-    }
-    if (s.rect_cost >= 0) {
-      x["rect_cost"] = s.rect_cost;
-      x["rect_rel_diff"] = s.rect_rel_diff;
-    }
-    rows.push_back(x);
-  }
+  for (const auto& s : r.steps) rows.push_back(row_json(s));
   j["steps"] = rows;
   return j.dump(2) + "\n";
 }
@@ -630,14 +702,15 @@ std::string report_json(const Report& r) {
 std::string report_table(const Report& r) {
   std::ostringstream o;
   o << std::fixed;
-  o << "step  object        enter>leave   claimed      replayed     rrt          diff%    " << (r.options.footprint ? "rect%    " : "")
-    << "status\n";
+  o << "step  object        enter>leave   claimed      replayed     rrt          diff%    rrt_it   "
+    << (r.options.footprint ? "rect%    " : "") << "status\n";
   for (const auto& s : r.steps) {
     o << std::setw(4) << s.index << "  " << std::left << std::setw(12) << s.object.substr(0, 12) << "  " << std::setw(12)
       << (s.enter + ">" + s.leave).substr(0, 12) << std::right << std::setprecision(3) << std::setw(11) << s.claimed_cost
       << "  " << std::setw(11) << s.replay_length << "  ";
     if (s.rrt_cost >= 0) o << std::setw(11) << s.rrt_cost << "  " << std::setw(7) << 100 * s.rel_diff << "  ";
     else o << std::setw(11) << "-" << "  " << std::setw(7) << "-" << "  ";
+    o << std::setw(6) << s.rrt_iterations << (s.rrt_budget_exhausted ? "!" : " ") << "  ";
     if (r.options.footprint) {
       if (s.rect_cost >= 0) o << std::setw(7) << 100 * s.rect_rel_diff << "  ";
       else o << std::setw(7) << "-" << "  ";
@@ -647,11 +720,14 @@ std::string report_table(const Report& r) {
     o << "\n";
   }
   o << std::setprecision(6);
-  o << (r.ok ? "valid" : "invalid") << " cost=" << r.claimed_total << " replayed=" << r.replay_total;
+  o << verdict_name(r.verdict) << " status=" << r.status << " cost=" << r.claimed_total << " replayed=" << r.replay_total;
   if (r.options.replan) o << " rrt=" << r.rrt_total << " max_diff=" << 100 * r.max_rel_diff << "%";
-  o << " r=" << r.radius << " r'=" << r.rrt_radius << " seed=" << r.seed << " rrt_iterations=" << r.options.rrt_iterations
-    << " tolerance=" << r.options.tolerance << " time_s=" << std::setprecision(2) << r.time_s << "\n";
-  if (!r.ok) o << "first failure: " << r.message << "\n";
+  o << " r=" << r.radius << " r_rrt=" << r.rrt_radius << " r'=" << r.witness_radius << " seed=" << r.seed
+    << " rrt_iterations=" << r.options.rrt_iterations << ".." << r.options.max_iterations()
+    << " tolerance=" << r.options.tolerance << " unconfirmed_steps=" << r.unconfirmed_steps
+    << " time_s=" << std::setprecision(2) << r.time_s << "\n";
+  if (r.verdict == Verdict::invalid) o << "first failure: " << r.message << "\n";
+  if (r.verdict == Verdict::invalid && r.unconfirmed_steps > 0) o << "also unconfirmed: " << r.unconfirmed_message << "\n";
   return o.str();
 }
 

@@ -211,6 +211,17 @@ double polyline_length(const std::vector<P>& p) {
 
 // ----------------------------------------------------------------- OMPL ---
 
+std::uint32_t attempt_seed(std::uint32_t leg_seed, unsigned attempt) {
+  if (attempt == 0) return leg_seed;
+  // splitmix64 of (leg seed, attempt): a fresh, reproducible seed per retry.
+  std::uint64_t h = (static_cast<std::uint64_t>(leg_seed) << 32 | attempt) + 0x9E3779B97F4A7C15ull;
+  h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+  h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+  h ^= h >> 31;
+  const auto r = static_cast<std::uint32_t>(h & 0xFFFFFFFFu);
+  return r == 0 ? 1 : r;
+}
+
 void seed_ompl(std::uint32_t seed) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(seed == 0 ? 1 : seed);
@@ -332,19 +343,12 @@ ob::RealVectorBounds room_bounds(const World& w) {
   return b;
 }
 
-// Runs RRT* for `iterations` counted iterations; while it has no exact
-// solution, the same tree keeps growing in further rounds of `iterations`, up
-// to kEscalation rounds in all (narrow passages in large rooms). Returns the
-// iterations used.
-constexpr unsigned kEscalation = 8;
-unsigned grow(og::RRTstar& planner, const ob::ProblemDefinition& pdef, unsigned iterations) {
-  unsigned used = 0;
-  for (unsigned round = 0; round < kEscalation && (round == 0 || !pdef.hasExactSolution()); ++round) {
-    ob::IterationTerminationCondition itc(iterations);
-    planner.solve(itc);
-    used += iterations;
-  }
-  return used;
+// One attempt: `iterations` counted iterations on the planner's fresh tree
+// (the growing budget restarts with a new seed, scene_rrt.hpp plan_growing).
+unsigned grow(og::RRTstar& planner, unsigned iterations) {
+  ob::IterationTerminationCondition itc(iterations);
+  planner.solve(itc);
+  return iterations;
 }
 
 LegResult extract(const ob::ProblemDefinitionPtr& pdef, const ob::SpaceInformationPtr& si,
@@ -352,8 +356,7 @@ LegResult extract(const ob::ProblemDefinitionPtr& pdef, const ob::SpaceInformati
   LegResult r;
   r.iterations = iterations;
   if (!pdef->hasExactSolution()) {
-    r.note = "RRT* found no path within " + std::to_string(iterations) + " iterations (" + std::to_string(kEscalation) +
-             " rounds of --rrt-iterations)";
+    r.note = "RRT* found no path within " + std::to_string(iterations) + " iterations";
     return r;
   }
   auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
@@ -390,7 +393,6 @@ std::vector<double> candidate_yaws(const World& w, P p, double L, double W) {
 
 LegResult plan_disc(const World& w, P from, P to, double r, unsigned iterations) {
   LegResult res;
-  res.iterations = iterations;
   if (!disc_ok(w, from, r) || !disc_ok(w, to, r)) {
     res.note = "the disc of radius " + std::to_string(r) + " does not fit at the leg's " +
                (disc_ok(w, from, r) ? "end" : "start");
@@ -422,12 +424,11 @@ LegResult plan_disc(const World& w, P from, P to, double r, unsigned iterations)
   planner->setInformedSampling(true);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  return extract(pdef, si, obj, false, grow(*planner, *pdef, iterations));
+  return extract(pdef, si, obj, false, grow(*planner, iterations));
 }
 
 LegResult plan_rect(const World& w, P from, P to, double length, double width, unsigned iterations) {
   LegResult res;
-  res.iterations = iterations;
   std::vector<double> y0 = candidate_yaws(w, from, length, width), y1 = candidate_yaws(w, to, length, width);
   if (y0.empty() || y1.empty()) {
     res.note = std::string("the rectangle fits at the leg's ") + (y0.empty() ? "start" : "end") +
@@ -466,7 +467,7 @@ LegResult plan_rect(const World& w, P from, P to, double length, double width, u
   auto planner = std::make_shared<og::RRTstar>(si);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  return extract(pdef, si, obj, true, grow(*planner, *pdef, iterations));
+  return extract(pdef, si, obj, true, grow(*planner, iterations));
 }
 
 }  // namespace crp::scene_check

@@ -8,6 +8,7 @@
 
 #include "scene_model.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -57,7 +58,10 @@ struct LegResult {
   double length = 0;               // planar path length
   std::vector<gm::P> path;         // positions (SE(2): the orientations are dropped)
   std::vector<double> angles;      // SE(2) only: orientation at each path vertex
-  unsigned iterations = 0;         // RRT* iterations run
+  unsigned iterations = 0;         // RRT* iterations run (over every attempt)
+  std::vector<unsigned> attempts;  // iterations of each attempt (empty: straight line, or no RRT* run)
+  std::vector<std::uint32_t> seeds;  // the OMPL seed of each attempt
+  bool exhausted = false;          // no path, and the last attempt used the whole budget
   std::string note;                // why nothing was found
 };
 
@@ -66,14 +70,48 @@ struct LegResult {
 // after seed_ompl(s) repeats exactly (see docs/replay-checker.md).
 void seed_ompl(std::uint32_t seed);
 
-// RRT* (path-length objective) for the disc of radius r from `from` to `to`,
-// `iterations` counted planner iterations (continued in further rounds of
-// `iterations`, up to 8 in all, while no path is found), then OMPL's path
+// RRT* (path-length objective) for the disc of radius r from `from` to `to`:
+// one fresh tree, `iterations` counted planner iterations, then OMPL's path
 // simplification (each shortcut goes through the exact motion check).
 LegResult plan_disc(const World& w, gm::P from, gm::P to, double r, unsigned iterations);
 // RRT* in SE(2) for the rectangle; cost = planar length of the positions (the
 // turn is free); start and goal orientations free (16 candidates each).
 LegResult plan_rect(const World& w, gm::P from, gm::P to, double length, double width, unsigned iterations);
+
+// The growing budget (docs/replay-checker.md, "Budget"): attempt k runs a
+// fresh RRT* with min(start x 2^k, max) iterations and the seed
+// attempt_seed(seed, k), until one finds a path or an attempt has used max.
+struct Budget {
+  unsigned start = 3000;
+  unsigned max = 48000;
+  std::uint32_t seed = 1;  // the leg's seed (attempt 0 uses it as it is)
+};
+std::uint32_t attempt_seed(std::uint32_t leg_seed, unsigned attempt);
+// `plan` is plan_disc or plan_rect with everything but the iterations bound.
+template <class Plan>
+LegResult plan_growing(const Budget& b, Plan plan) {
+  LegResult out;
+  std::vector<unsigned> attempts;
+  std::vector<std::uint32_t> seeds;
+  unsigned used = 0;
+  for (unsigned k = 0, n = std::min(b.start, b.max);; ++k, n = n > b.max / 2 ? b.max : 2 * n) {
+    seeds.push_back(attempt_seed(b.seed, k));
+    seed_ompl(seeds.back());
+    out = plan(n);
+    if (out.iterations == 0) return out;  // straight line, or the disc does not fit at an end: no RRT* ran
+    attempts.push_back(n);
+    used += n;
+    if (out.found || n >= b.max) break;
+  }
+  out.iterations = used;
+  out.attempts = std::move(attempts);
+  out.seeds = std::move(seeds);
+  out.exhausted = !out.found;
+  if (out.exhausted)
+    out.note = "RRT* found no path in " + std::to_string(out.attempts.size()) + " attempts (" + std::to_string(used) +
+               " iterations, the last with " + std::to_string(out.attempts.back()) + " = the budget cap)";
+  return out;
+}
 
 double polyline_length(const std::vector<gm::P>& p);
 

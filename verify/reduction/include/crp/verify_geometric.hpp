@@ -60,6 +60,8 @@ struct GeoCheck {
   double opt = kInf, threshold = 0, bound = 0, unsat_gap = 0, w1 = 0;
   int vars = 0, clauses = 0, objects = 0, gadget_vars = 0, gadget_clauses = 0;
   int models_checked = 0;
+  int unconfirmed = 0;               // of those, scene checks that exact replay passed but RRT* did not confirm
+  std::string unconfirmed_message;   // the first such reason
   double forward_max_cost = 0;       // the dearest forward plan (oracle cost)
   double forward_max_replay = 0;     // its replayed cost in the independent checker
   std::uint64_t expanded = 0;
@@ -112,6 +114,7 @@ struct GeoItem {
 };
 struct GeoRun {
   int pass = 0, fail = 0, unknown = 0, sat = 0, unsat = 0;
+  int unconfirmed = 0;   // unconfirmed scene checks (counted apart: not failures, exit 0)
   std::string summary;   // printed lines
   std::string report;    // crp-verify-report JSON text (geometric)
 };

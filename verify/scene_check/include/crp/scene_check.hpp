@@ -15,12 +15,29 @@
 
 namespace crp::scene_check {
 
+// Exact geometry alone decides valid or invalid; where only the RRT*
+// cross-check disagrees (no path within the budget, or a cost outside
+// --tolerance without an exact witness), the verdict is unconfirmed
+// (docs/replay-checker.md, "Verdicts"; exit code kExitUnconfirmed).
+enum class Verdict { valid, invalid, unconfirmed };
+const char* verdict_name(Verdict v);  // "valid" | "invalid" | "unconfirmed"
+
 struct Options {
-  double tolerance = 0.05;          // FAIL when RRT* is longer than the claim by more than this (relative)
-  unsigned rrt_iterations = 3000;   // counted RRT* iterations per leg
+  double tolerance = 0.05;          // unconfirmed when RRT* and the claim differ by more than this (relative)
+  unsigned rrt_iterations = 3000;   // counted RRT* iterations of a leg's first attempt
+  unsigned rrt_max_iterations = 0;  // budget cap of one attempt (doubling from rrt_iterations); 0: 16 x rrt_iterations
   std::uint32_t seed = 1;           // OMPL seed (>= 1), stored in the report
   bool footprint = false;           // also plan the rectangular robot.footprint in SE(2)
   bool replan = true;               // false: replay and geometric checks only, no RRT*
+  unsigned max_iterations() const { return rrt_max_iterations ? rrt_max_iterations : 16 * rrt_iterations; }
+};
+
+// RRT* attempts of one leg (the growing budget, docs/replay-checker.md "Budget").
+struct LegRun {
+  unsigned iterations = 0;              // over every attempt; 0: straight line, RRT* not run
+  std::vector<unsigned> attempts;       // iterations of each attempt (doubling)
+  std::vector<std::uint32_t> seeds;     // OMPL seed of each attempt (derived from --seed, step, leg)
+  bool exhausted = false;               // no path, and an attempt used the whole cap
 };
 
 struct StepRow {
@@ -31,32 +48,44 @@ struct StepRow {
   double travel = 0;           // recomputed exit travel before the step
   double claimed_paths = 0;    // claimed cost minus travel: the paths' share
   double replay_length = 0;    // length(path_in) + length(path_out)
-  double rrt_in = 0, rrt_out = 0, rrt_cost = -1;  // RRT* (disc of radius r') legs; -1 when not run
+  double rrt_in = 0, rrt_out = 0, rrt_cost = -1;  // RRT* (disc of radius rrt_radius) legs; -1 when not run
   double diff = 0, rel_diff = 0;                  // rrt_cost - replay_length, and / replay_length
-  double rrt_radius = 0;       // radius RRT* used (r', or less, see radius_reduced)
-  bool radius_reduced = false; // an endpoint is closer than r' to an obstacle: RRT* ran with its clearance
+  double rrt_radius = 0;       // radius RRT* used: r (1 - kRrtSlack), or less, see radius_reduced
+  bool radius_reduced = false; // an endpoint is closer than that to an obstacle (cannot happen after a passed replay)
   double rect_cost = -1, rect_rel_diff = 0;       // SE(2) rectangle (--footprint); -1 when not run
-  unsigned rrt_iterations = 0;
+  unsigned rrt_iterations = 0; // both legs, every attempt
+  LegRun rrt_leg_in, rrt_leg_out;
+  bool rrt_budget_exhausted = false;  // a leg found no path within the whole budget
   std::vector<std::array<double, 2>> rrt_path_in, rrt_path_out;  // the RRT* polylines (disc)
-  std::string status = "ok";   // ok | warn | FAIL
+  std::string status = "ok";   // ok (valid, confirmed) | unconfirmed (RRT* disagrees) | FAIL (invalid)
   std::string message;         // why (first problem found in this step)
 };
 
 struct Report {
   bool readable = true;        // false: malformed scene or plan (exit 3)
-  bool ok = false;             // every check passed
-  std::string message;         // first failure, or the reason it is unreadable
+  Verdict verdict = Verdict::invalid;
+  bool ok = false;             // verdict == valid: every exact check passed and RRT* confirmed every step
+  std::string message;         // the verdict's reason: first failure (invalid), first unconfirmed reason
+                               // (unconfirmed), or why it is unreadable
+  std::string unconfirmed_message;  // first unconfirmed reason, also when the verdict is invalid ("" if none)
+  int unconfirmed_steps = 0;   // steps with status unconfirmed
+  std::string status;          // the plan's status (optimal, feasible, infeasible, unknown)
   std::vector<StepRow> steps;
   double claimed_total = 0;    // the plan's "cost"
   double replay_total = 0;     // sum of travel + replayed path lengths
   double rrt_total = 0;        // sum of travel + RRT* costs (over steps where RRT* ran)
   double radius = 0;           // r: the disc the pipeline plans for
-  double rrt_radius = 0;       // r' = r / cos(pi / disc_sides)
+  double rrt_radius = 0;       // the disc RRT* plans for: r (1 - kRrtSlack)
+  double witness_radius = 0;   // r' = r / cos(pi / disc_sides): a shorter RRT* path this clear disproves the claim
   double max_rel_diff = 0;     // largest (rrt - claimed) / claimed over steps
   std::uint32_t seed = 0;      // the OMPL seed used
   Options options;
   double time_s = 0;           // wall time of the whole check (reported, never asserted)
 };
+
+// RRT*'s radius is r (1 - kRrtSlack): every configuration the exact replay
+// accepts is free for RRT* too (docs/replay-checker.md, "Radius for RRT*").
+inline constexpr double kRrtSlack = 1e-6;
 
 // Both arguments are JSON texts. Never throws for bad input: readable=false.
 Report check(const std::string& scene_json, const std::string& plan_json, const Options& opt = {});
