@@ -303,14 +303,15 @@ bool read_plan_header(const json& pdoc, const SScene& s, Report& rep) {
     unreadable("status", "must be one of optimal, feasible, infeasible, unknown; got '" + status + "'");
   rep.status = status;
   if (pdoc.contains("instance") && !pdoc["instance"].is_string()) unreadable("instance", "must be a string");
-  const std::string named = pdoc.value("instance", std::string());
-  if (!named.empty() && !s.name.empty() && named != s.name) {
-    rep.message = "plan names instance '" + named + "', the scene is '" + s.name + "'";
-    return false;
-  }
   const bool solved = status == "optimal" || status == "feasible";
   if (!pdoc.contains("steps")) {
-    if (solved) rep.message = "plan has status '" + status + "' but no steps";
+    // Without steps the name is all that ties the claim to the scene. (With
+    // steps the replay does; `crp reduce --plan-for` writes the abstract
+    // instance's name into scene plans, so names are not compared there.)
+    const std::string named = pdoc.value("instance", std::string());
+    if (!named.empty() && !s.name.empty() && named != s.name)
+      rep.message = "plan names instance '" + named + "', the scene is '" + s.name + "'";
+    else if (solved) rep.message = "plan has status '" + status + "' but no steps";
     else if (pdoc.contains("cost")) rep.message = "plan has status '" + status + "' and a cost: cost goes with steps";
     else if (status == "infeasible")
       rep.unconfirmed_message = "the plan claims infeasible; the checker cannot prove infeasibility (it replays steps)";
