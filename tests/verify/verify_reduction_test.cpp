@@ -11,6 +11,7 @@
 #include <crp/mpsat.hpp>
 #include <crp/reduction.hpp>
 #include <crp/verify.hpp>
+#include <crp/verify_geometric.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -198,4 +199,24 @@ TEST_CASE("check_formula: a passing formula runs every stage in order") {
   CHECK(c.models_checked == 2);    // x1 xor x2: two models, two forward plans
   // Decoded: the plan-space cap states, then astar, dp, two shuffles and the two forward plans.
   CHECK(c.plans_decoded > 6);
+}
+
+TEST_CASE("verify --geometric: unconfirmed scene checks are counted apart and fail no claim", "[verify][geometric]") {
+  // Two exits, a tiny RRT* budget (200 iterations, cap 3200): the legs round
+  // the bent wall stay unfound, the exact replay passes (docs/replay-checker.md).
+  crp::verify::GeoOptions o;
+  o.params.exits = 2;
+  o.forward_max_models = 1;
+  o.random_states = 2;
+  o.replay.rrt_iterations = 200;
+  o.limits.max_expansions = 400'000;
+  const auto f = crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n", "xor2");
+  const crp::verify::GeoRun run = crp::verify::run_geometric({{"xor2", f}}, {2}, o, false, "", nullptr);
+  CHECK(run.pass == 1);
+  CHECK(run.fail == 0);
+  CHECK(run.unconfirmed > 0);
+  CHECK(run.summary.find(std::to_string(run.unconfirmed) + " scene checks unconfirmed") != std::string::npos);
+  const auto rep = nlohmann::json::parse(run.report);
+  CHECK(rep["counts"]["unconfirmed"] == run.unconfirmed);
+  CHECK(rep["checks"][0]["unconfirmed_message"].get<std::string>().find("RRT*") != std::string::npos);
 }
