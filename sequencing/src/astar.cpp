@@ -46,7 +46,7 @@ class Search {
  public:
   Search(const Problem& p, const kit::AstarConfig& cfg, const Limits& lim)
       : p_(p), cfg_(cfg), budget_(lim, 256), n_(p.num_objects()), E_(p.num_exits()),
-        bounds_(p, cfg.bound), nodes_(n_, E_), cur_(n_), next_(n_) {}
+        bounds_(p, cfg.bound, cfg.ascent), nodes_(n_, E_), cur_(n_), next_(n_) {}
 
   Result run();
 

@@ -23,6 +23,7 @@ inline ParamTable<GreedyConfig> greedy_params() { return {}; }
 
 struct AstarConfig {
   int bound = 2;             // docs/solvers.md "Bounds": 0 simple, 1 exits, 2 exits + potentials
+  int ascent = 24;           // bound 2: supergradient steps per expanded set
   bool free_removal = true;  // docs/solvers.md "Free-removal rule"
   bool dominance = true;
   bool clustering = true;    // paper Section 5.1
@@ -33,6 +34,7 @@ inline ParamTable<AstarConfig> astar_params() {
       param(&C::bound, "bound", 0, 2,
             "0: sum of cheapest options; 1: also the exit-visiting bound (|E| <= 5); "
             "2: also that bound on costs reduced by exit potentials"),
+      param(&C::ascent, "ascent", 0, 1000, "bound 2: ascent steps on the potentials per expanded set"),
       param(&C::free_removal, "free_removal", 0, 1, "1: apply the free-removal rule (docs/solvers.md)"),
       param(&C::dominance, "dominance", 0, 1, "1: prune (S,e) dominated by (S,e') with g' + travel*(e',e) <= g"),
       param(&C::clustering, "clustering", 0, 1,

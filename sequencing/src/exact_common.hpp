@@ -104,7 +104,8 @@ struct BoundFrame {
 
 class BoundModel {
  public:
-  BoundModel(const Problem& p, int level);
+  // `ascent`: supergradient steps on the potentials per prepared set.
+  BoundModel(const Problem& p, int level, int ascent = 24);
   // The bound of (removed, exit), from scratch.
   double lower_bound(const ObjectSet& removed, int exit) const;
   // The work for set `removed` (the robot at `exit` picks the potentials).
@@ -128,7 +129,7 @@ class BoundModel {
   double reduced_min_in(int k, const double* pi, int v) const;
   void fill_view(const int* rem, int nrem, int view, BoundFrame& f) const;
 
-  int n_ = 0, e_ = 1, level_ = 0;
+  int n_ = 0, e_ = 1, level_ = 0, ascent_ = 24;
   double scale_ = 0.0;  // the largest travel*: the ascent's step unit
   std::vector<std::vector<double>> t_;
   kit::CheapestBound cheap_;

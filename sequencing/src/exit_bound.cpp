@@ -13,7 +13,6 @@ namespace crp::exact {
 namespace {
 
 constexpr int kRootIterations = 400;  // ascent steps for the root's potentials
-constexpr int kStateIterations = 24;  // ascent steps per expanded set, from the root's
 constexpr double kRootStep = 0.5;     // first step, in units of the largest travel*
 constexpr double kStateStep = 0.1;
 
@@ -41,8 +40,8 @@ bool in(int v, int x) { return (v >> x) & 1; }
 
 }  // namespace
 
-BoundModel::BoundModel(const Problem& p, int level)
-    : n_(p.num_objects()), e_(p.num_exits()), cheap_(kit::cheapest_bound(p)) {
+BoundModel::BoundModel(const Problem& p, int level, int ascent)
+    : n_(p.num_objects()), e_(p.num_exits()), ascent_(ascent), cheap_(kit::cheapest_bound(p)) {
   t_.assign(e_, std::vector<double>(e_, 0.0));
   for (int i = 0; i < e_; ++i)
     for (int j = 0; j < e_; ++j) {
@@ -198,7 +197,7 @@ void BoundModel::prepare(const ObjectSet& removed, int exit, BoundFrame& f) cons
   f.views = 1;
   if (level_ < kBoundPotentials) return;
   std::vector<double> pi = pi_root_;
-  ascend(rem.data(), rem.count(), exit, pi, kStateIterations, kStateStep);
+  ascend(rem.data(), rem.count(), exit, pi, ascent_, kStateStep);
   for (int x = 0; x < e_; ++x) f.pi[1][x] = pi[x];
   fill_view(rem.data(), rem.count(), 1, f);
   f.views = 2;

@@ -7,8 +7,6 @@
 // counted budget. Counted budgets only, no wall-clock thresholds.
 #include <catch2/catch.hpp>
 
-#ifdef CRP_HAVE_GEOMETRY
-
 #include <crp/mpsat.hpp>
 #include <crp/reduction.hpp>
 #include <crp/scene_check.hpp>
@@ -167,5 +165,3 @@ TEST_CASE("geometric: two exits, RRT* finds no path round the bent wall (a findi
   CHECK(rep.verdict == crp::scene_check::Verdict::unconfirmed);
   CHECK(rep.message.find("RRT* found no path") != std::string::npos);
 }
-
-#endif
