@@ -17,6 +17,9 @@ void add_export(CLI::App& root, int* exit_code);    // crp export pddl
 // file is read as a crp-scene and the plan gets the oracle's statistics).
 void add_solve_verb(CLI::App& parent, bool scene_only, int* exit_code);
 
+// cmd_gen.cpp
+void add_gen(CLI::App& root, int* exit_code);       // crp gen abstract
+
 // cmd_scene.cpp
 void add_render(CLI::App& root, int* exit_code);    // crp render (alias of crp scene render)
 void add_scene(CLI::App& root, int* exit_code);     // crp scene solve|gen|import|info|render|bench

@@ -15,11 +15,12 @@ namespace {
 using AddCommand = void (*)(CLI::App& root, int* exit_code);
 
 // The commands in the order `crp --help` lists them: the abstract-instance
-// contract first, then the geometry, the reduction and the harnesses.
+// contract and its generator first, then the geometry, the reduction and the
+// harnesses.
 constexpr AddCommand kCommands[] = {
-    crp::cli::add_solve,   crp::cli::add_check,  crp::cli::add_solvers, crp::cli::add_export,
-    crp::cli::add_scene,   crp::cli::add_render, crp::cli::add_mpsat,   crp::cli::add_reduce,
-    crp::cli::add_verify,  crp::cli::add_bench,
+    crp::cli::add_solve,  crp::cli::add_check,  crp::cli::add_solvers, crp::cli::add_export,
+    crp::cli::add_gen,    crp::cli::add_scene,  crp::cli::add_render,  crp::cli::add_mpsat,
+    crp::cli::add_reduce, crp::cli::add_verify, crp::cli::add_bench,
 };
 
 // The first command word that names no subcommand ("bogus" in `crp bogus`,

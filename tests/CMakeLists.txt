@@ -37,6 +37,7 @@ crp_test(test_instances instances
   SOURCES instances/abstract_io_test.cpp instances/pddl_test.cpp instances/manifest_test.cpp
           instances/mpsat_embed_test.cpp instances/mpsat_enumerate_test.cpp instances/mpsat_generate_test.cpp
           instances/mpsat_parse_test.cpp instances/mpsat_render_test.cpp instances/mpsat_rule4_test.cpp
+          instances/random_preset_test.cpp
   LIBS crp_model crp_mpsat crp_sat crp_sequencing)
 crp_test(test_instances_cli instances SOURCES instances/mpsat_cli_test.cpp LIBS crp_mpsat CLI)
 
@@ -64,7 +65,7 @@ crp_test(test_verify_cli verify SOURCES verify/scene_check_test.cpp verify/verif
 target_include_directories(test_verify_cli SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(test_verify_cli PRIVATE ${OMPL_LIBRARIES})
 
-crp_test(test_cli cli SOURCES cli/cli_test.cpp cli/conventions_test.cpp LIBS crp_sequencing CLI)
+crp_test(test_cli cli SOURCES cli/cli_test.cpp cli/conventions_test.cpp cli/gen_test.cpp LIBS crp_sequencing CLI)
 crp_test(test_cli_harness cli SOURCES cli/campaign_test.cpp LIBS crp_verify crp_mpsat)
 crp_test(test_bench bench SOURCES bench/bench_test.cpp LIBS crp_bench crp_sequencing)
 

@@ -95,8 +95,8 @@ TEST_CASE("crp --help lists the commands in the table's order") {
   Run r = run_crp("--help");
   REQUIRE(r.code == crp::kExitOk);
   std::size_t last = 0;
-  for (const char* cmd : {"  solve ", "  check ", "  solvers ", "  export ", "  scene ", "  render ", "  mpsat ",
-                          "  reduce ", "  verify ", "  bench "}) {
+  for (const char* cmd : {"  solve ", "  check ", "  solvers ", "  export ", "  gen ", "  scene ", "  render ",
+                          "  mpsat ", "  reduce ", "  verify ", "  bench "}) {
     INFO(cmd);
     const std::size_t at = r.out.find(cmd);
     REQUIRE(at != std::string::npos);

@@ -1,7 +1,8 @@
 // Seeded random abstract CRP instances for tests and benchmarks (docs/formats.md
-// "Random instances"). Objects get a hidden rank; an option may require objects
-// of nearby lower rank (a pile blocks what lies under it), so the instances are
-// feasible unless allow_cycles lets requirements also point to higher ranks.
+// "Generator"), and the table of named presets (`crp gen abstract --preset`).
+// Objects get a hidden rank; an option may require objects of nearby lower
+// rank (a pile blocks what lies under it), so the instances are feasible
+// unless allow_cycles lets requirements also point to higher ranks.
 // Pure function of the spec: the PRNG and every draw are our own (portable).
 #include <crp/model.hpp>
 
@@ -80,7 +81,56 @@ Instance random_instance(const RandomSpec& s) {
                               {"travel", {s.travel_lo, s.travel_hi}},
                               {"allow_cycles", s.allow_cycles},
                               {"seed", s.seed}}}};
+  if (!s.preset.empty()) inst.meta["generator"]["preset"] = s.preset;
   return inst;
+}
+
+namespace {
+
+struct Preset {
+  const char* name;
+  RandomSpec (*make)();
+};
+
+RandomSpec hard_spec() {
+  RandomSpec s;
+  s.exits = 3;
+  s.min_options = 1;
+  s.max_options = 3;
+  s.same_exit_prob = 0.0;  // enter and leave uniform and independent
+  s.req_prob = 0.15;
+  s.window = 8;
+  s.max_requires = 3;
+  s.cost_lo = 1.0;
+  s.cost_hi = 10.0;
+  s.travel_lo = 1.0;
+  s.travel_hi = 6.0;
+  return s;
+}
+
+constexpr Preset kPresets[] = {
+    {"default", [] { return RandomSpec{}; }},
+    {"hard", hard_spec},
+};
+
+}  // namespace
+
+std::vector<std::string> random_preset_names() {
+  std::vector<std::string> out;
+  for (const auto& p : kPresets) out.emplace_back(p.name);
+  return out;
+}
+
+RandomSpec random_preset(std::string_view name) {
+  for (const auto& p : kPresets)
+    if (name == p.name) {
+      RandomSpec s = p.make();
+      s.preset = p.name;
+      return s;
+    }
+  std::string valid;
+  for (const auto& p : kPresets) valid += (valid.empty() ? "" : ", ") + std::string(p.name);
+  throw UsageError("unknown preset '" + std::string(name) + "' (valid: " + valid + ")");
 }
 
 }  // namespace crp

@@ -165,8 +165,17 @@ struct RandomSpec {
   double travel_hi = 6.0;
   bool allow_cycles = false;  // when true, requirements may point "forward" (may be infeasible)
   std::uint64_t seed = 1;
+  std::string preset;         // the preset it came from; stored as meta.generator.preset when set
 };
 Instance random_instance(const RandomSpec& spec);
+
+// The named generator presets (docs/formats.md#generator), the one table of
+// them: "default" (RandomSpec's defaults) and "hard" (3 exits, enter and leave
+// drawn independently: the family where exact solvers struggle). The result
+// has `preset` set to the name. An unknown name throws UsageError listing the
+// valid ones.
+RandomSpec random_preset(std::string_view name);
+std::vector<std::string> random_preset_names();
 
 // PDDL export (classical planning with action costs). Costs are multiplied by
 // `scale` and rounded; the returned scale is the one used.
