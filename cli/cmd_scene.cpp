@@ -127,10 +127,12 @@ void add_scene_gen(CLI::App& scene, int* exit_code) {
   sub->add_option("--seed", sp->seed, "random seed (stored in meta.generator)")->capture_default_str();
   sub->add_option("-o,--output", *out, "output file (default: stdout)");
   sub->callback([sp, out, exit_code] {
-    geo::Scene s = geo::generate_scene(*sp);
+    geo::SceneGenStats st;
+    geo::Scene s = geo::generate_scene(*sp, &st);
     write_output(*out, geo::scene_to_json(s).dump(2) + "\n");
     std::cerr << "crp scene gen: setting=" << sp->setting << " objects=" << sp->objects << " exits=" << sp->exits
-              << " seed=" << sp->seed << "\n";
+              << " seed=" << sp->seed << " (draws " << st.draws << ", candidates " << st.candidates
+              << ", neighbourhood checks " << st.local_checks << " of which rejected " << st.local_rejections << ")\n";
     *exit_code = kExitOk;
   });
 }

@@ -49,8 +49,8 @@ crp_test(test_sequencing sequencing
 
 crp_test(test_geometry geometry
   SOURCES geometry/test_clusters.cpp geometry/test_generate.cpp geometry/test_manifest_scenes.cpp
-          geometry/test_oracle.cpp geometry/test_oracle_stages.cpp geometry/test_paths.cpp geometry/test_scene.cpp
-          geometry/test_voronoi.cpp
+          geometry/test_generate_large.cpp geometry/test_oracle.cpp geometry/test_oracle_stages.cpp
+          geometry/test_paths.cpp geometry/test_scene.cpp geometry/test_voronoi.cpp
   LIBS crp_geometry)
 crp_test(test_geometry_cli geometry SOURCES geometry/test_cli_scene.cpp LIBS nlohmann_json::nlohmann_json CLI)
 

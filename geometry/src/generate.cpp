@@ -8,6 +8,7 @@
 
 #include <crp/geometry.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -36,6 +37,15 @@ struct Rng {
   }
 };
 
+// Draw budgets of generate_scene: whole draws (the generator's first 200
+// draws were always whole ones) and the sub-scene objects their
+// neighbourhood checks may spend; then draws that drop failing candidates,
+// each with a full oracle build.
+constexpr int kWholeDraws = 200;
+constexpr long kWholeBudget = 1000;
+constexpr int kWholeObjects = 40;  // larger scenes start with dropping draws
+constexpr int kMaxDraws = 10;
+
 void check_spec(const SceneGenSpec& sp) {
   const std::string& st = sp.setting;
   if (st.size() != 3 || (st[0] != 'S' && st[0] != 'C') || (st[1] != 'R' && st[1] != 'A') ||
@@ -48,13 +58,44 @@ void check_spec(const SceneGenSpec& sp) {
   if (sp.size != 0 && !(sp.size >= 500 && sp.size <= 20000)) throw UsageError("size must be 0 (auto) or in [500, 20000]");
 }
 
+// By the paper's Proposition 1 one greedy pass decides feasibility: moves
+// only appear as objects go, so removing every removable object at once, round
+// after round, reaches the same set as removing them one by one.
+bool feasible(const Scene& s) {
+  SceneProblem p(s, OracleOptions{.projection_memo = false});
+  ObjectSet R(p.num_objects());
+  std::vector<Move> mv;
+  for (bool grew = true; grew;) {
+    mv.clear();
+    p.available(R, mv);
+    grew = false;
+    for (const Move& m : mv)
+      if (!R.has(m.object)) R.add(m.object), grew = true;
+  }
+  return R.count() == p.num_objects();
+}
+
 // One draw of a scene document; the stages draw from the shared stream in
 // a fixed order (exits, obstacles, objects), so a seed fixes the scene.
 class Draw {
  public:
   static constexpr double kRadius = 30, kExitWidth = 120;
+  // Interaction range of two objects: twice the reach plus finger depth plus
+  // the robot's diameter (48 + 14 + 60), rounded up.
+  static constexpr double kNear = 250;
+  static constexpr std::size_t kNeighbours = 10;
+  // Budgets (docs/scene.md, generator): geometric candidates per object, and
+  // candidates rejected by the neighbourhood check per object and per draw.
+  static constexpr int kTries = 20000, kLocalRejects = 50;
+  int draw_rejects() const { return 2 * sp_.objects + 20; }
 
-  Draw(const SceneGenSpec& sp, double L, Rng& rng) : sp_(sp), L_(L), rng_(rng) {}
+  // `whole_budget` set: a whole-draw (compatibility) draw that spends that
+  // budget of sub-scene objects on neighbourhood checks (see generate_scene).
+  Draw(const SceneGenSpec& sp, double L, Rng& rng, SceneGenStats& stats, long* whole_budget)
+      : sp_(sp), L_(L), rng_(rng), stats_(stats), whole_budget_(whole_budget) {}
+
+  // A whole-draw draw one of whose neighbourhoods has no removal order.
+  bool doomed() const { return doomed_; }
 
   json document(int attempt) {
     const std::string& st = sp_.setting;
@@ -69,6 +110,7 @@ class Draw {
     j["start"] = "e1";
     json obs = obstacles();
     if (!obs.empty()) j["obstacles"] = obs;
+    header_ = j;
     j["objects"] = objects();
     j["meta"] = {{"generator",
                   {{"setting", st}, {"objects", sp_.objects}, {"exits", sp_.exits}, {"obstacles", sp_.obstacles},
@@ -166,33 +208,93 @@ class Draw {
     return rectangle(c, len, 30, ang);
   }
 
+  // The objects nearest to `p` (at most kNeighbours, bounding boxes within
+  // kNear): those that can block its grasps, base poses and nearby paths, or
+  // be blocked by it. Ties go to the earlier object (deterministic).
+  std::vector<int> neighbours(const Polygon& p) const {
+    const Box b = box_of(p);
+    std::vector<std::pair<double, int>> near;
+    for (std::size_t q = 0; q < shapes_.size(); ++q) {
+      const Box& o = boxes_[q];
+      const double gap = std::max({0.0, o.x0 - b.x1, b.x0 - o.x1, o.y0 - b.y1, b.y0 - o.y1});
+      if (gap <= kNear) near.emplace_back(gap, static_cast<int>(q));
+    }
+    std::sort(near.begin(), near.end());
+    if (near.size() > kNeighbours) near.resize(kNeighbours);
+    std::vector<int> out;
+    for (const auto& [gap, q] : near) out.push_back(q);
+    return out;
+  }
+
+  // Does the candidate `o` (shape `p`) leave its neighbourhood removable?
+  // The neighbourhood is a sub-scene of every scene this draw can become, so
+  // if it has no removal order neither has the whole (docs/scene.md).
+  bool locally_feasible(const Polygon& p, const json& o, const json& placed) {
+    if (doomed_ || (whole_budget_ && *whole_budget_ <= 0)) return true;  // no more checks in this draw
+    json sub = header_;
+    sub["objects"] = json::array();
+    for (int q : neighbours(p)) sub["objects"].push_back(placed[q]);
+    sub["objects"].push_back(o);
+    if (whole_budget_) *whole_budget_ -= static_cast<long>(sub["objects"].size());
+    ++stats_.local_checks;
+    if (feasible(parse_scene(sub, "generated scene"))) return true;
+    ++stats_.local_rejections;
+    return false;
+  }
+
+  // The geometric tests of a candidate: inside the margin, away from the
+  // exits and obstacles, and (setting N) apart from the objects; `level`
+  // is one above the highest object it overlaps (setting O).
+  bool fits(const Polygon& p, int& level) const {
+    if (!inside_margin(p) || near_exit(p, 2 * kExitWidth)) return false;
+    for (const auto& o : obstacles_)
+      if (interiors_overlap(o, p, 1e-6)) return false;
+    level = 0;
+    for (std::size_t q = 0; q < shapes_.size(); ++q)
+      if (interiors_overlap(shapes_[q], p, 1e-6)) {
+        if (sp_.setting[2] != 'O') return false;
+        level = std::max(level, levels_[q] + 1);
+      }
+    return true;
+  }
+
+  [[noreturn]] void too_full(int i, const std::string& why) const {
+    throw UsageError("could not place object " + std::to_string(i + 1) + " of " + std::to_string(sp_.objects) +
+                     " in setting " + sp_.setting + " (room side " + fmt_side() + "): " + why +
+                     "; use a larger --size or fewer --objects");
+  }
+  std::string fmt_side() const { return std::to_string(static_cast<long>(std::lround(L_))); }
+
   json objects() {
-    const bool overlap = sp_.setting[2] == 'O';
     json out = json::array();
     for (int i = 0; i < sp_.objects; ++i) {
+      int local = 0;
       for (int tries = 0;; ++tries) {
-        if (tries > 20000)
-          throw UsageError("could not place " + std::to_string(sp_.objects) + " objects in setting " + sp_.setting +
-                           "; use a larger --size");
+        if (tries > kTries) too_full(i, "no free place in " + std::to_string(kTries) + " candidates");
+        ++stats_.candidates;
         Point c;
         json src;
         Polygon p = candidate(c, src);
-        if (!inside_margin(p) || near_exit(p, 2 * kExitWidth)) continue;
-        bool ok = true;
-        for (const auto& o : obstacles_) ok = ok && !interiors_overlap(o, p, 1e-6);
         int level = 0;
-        for (std::size_t q = 0; q < shapes_.size() && ok; ++q)
-          if (interiors_overlap(shapes_[q], p, 1e-6)) {
-            if (!overlap) ok = false;
-            level = std::max(level, levels_[q] + 1);
-          }
-        if (!ok) continue;
-        shapes_.push_back(p);
-        levels_.push_back(level);
-        centres_.push_back(c);
+        if (!fits(p, level)) continue;
         json o = {{"name", "o" + std::to_string(i + 1)}};
         o[src.contains("kind") ? "piece" : "rectangle"] = src;
         if (level) o["level"] = level;
+        if (!locally_feasible(p, o, out)) {
+          if (whole_budget_) {
+            doomed_ = true;  // a whole draw goes on as it always did: the candidate stays
+          } else {
+            if (++local > kLocalRejects || rejects_ + local > draw_rejects())
+              too_full(i, std::to_string(local) + " candidates for it (" + std::to_string(rejects_ + local) +
+                              " in this draw) left their neighbourhood without a removal order");
+            continue;
+          }
+        }
+        rejects_ += local;
+        shapes_.push_back(p);
+        boxes_.push_back(box_of(p));
+        levels_.push_back(level);
+        centres_.push_back(c);
         out.push_back(o);
         break;
       }
@@ -204,41 +306,52 @@ class Draw {
   double L_;
   Rng& rng_;
   std::vector<Point> mids_;  // exit midpoints
+  SceneGenStats& stats_;
+  long* whole_budget_;
+  bool doomed_ = false;
+  int rejects_ = 0;  // neighbourhood rejections of this draw's placed objects
+  json header_;  // the document without objects (for the neighbourhood sub-scenes)
   std::vector<Polygon> obstacles_, shapes_;
+  std::vector<Box> boxes_;
   std::vector<int> levels_;
   std::vector<Point> centres_;
 };
 
-// By the paper's Proposition 1 one greedy pass (remove anything removable,
-// repeat) decides feasibility.
-bool feasible(const Scene& s) {
-  SceneProblem p(s, OracleOptions{.projection_memo = false});
-  ObjectSet R(p.num_objects());
-  std::vector<Move> mv;
-  for (;;) {
-    mv.clear();
-    p.available(R, mv);
-    if (mv.empty()) break;
-    R.add(mv.front().object);
-  }
-  return R.count() == p.num_objects();
-}
-
 }  // namespace
 
-Scene generate_scene(const SceneGenSpec& sp) {
+Scene generate_scene(const SceneGenSpec& sp, SceneGenStats* stats) {
   check_spec(sp);
+  SceneGenStats local;
+  SceneGenStats& st = stats ? *stats : local;
+  st = SceneGenStats{};
   // Default room: about 200 x sqrt(N) on a side (at least 800), dense enough
   // that objects block each other as in the paper's Fig. 10.
   const double L = sp.size > 0 ? sp.size : std::max(800.0, std::round(2.5 * std::sqrt(sp.objects)) * 100.0);
   Rng rng{sp.seed};
-  // Draws until the scene is feasible.
+  // Whole draws first, as the generator always drew: a draw is kept only if
+  // the whole scene is feasible. A neighbourhood without a removal order
+  // dooms the draw early (exact: the whole cannot be feasible either), so it
+  // costs no oracle build, and the rest of it is still drawn, keeping the
+  // stream where whole draws put it. Until a budget of kWholeBudget
+  // sub-scene objects is spent, seeds give the scenes they always gave
+  // (for up to kWholeObjects objects; beyond, a whole draw that fails is
+  // dear, and the first draw is kept whenever it always was).
+  // Then draws drop a failing candidate instead (another is drawn in its
+  // place), which leaves only longer-range blocking to the whole-scene test.
+  long whole_budget = sp.objects <= kWholeObjects ? kWholeBudget : 0;
+  int later = 0;
   for (int attempt = 0;; ++attempt) {
-    Draw draw(sp, L, rng);
-    Scene s = parse_scene(draw.document(attempt), "generated scene");
+    const bool whole = whole_budget > 0 && attempt < kWholeDraws;
+    Draw draw(sp, L, rng, st, whole ? &whole_budget : nullptr);
+    ++st.draws;
+    json doc = draw.document(attempt);
+    if (draw.doomed()) continue;
+    Scene s = parse_scene(doc, "generated scene");
+    ++st.full_checks;
     if (feasible(s)) return s;
-    if (attempt >= 200)
-      throw UsageError("no feasible scene in 200 draws for setting " + sp.setting + "; use a larger --size");
+    if (!whole && ++later >= kMaxDraws)
+      throw UsageError("no feasible scene in " + std::to_string(attempt + 1) + " draws for setting " + sp.setting +
+                       " with " + std::to_string(sp.objects) + " objects; use a larger --size");
   }
 }
 

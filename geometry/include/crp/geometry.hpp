@@ -283,8 +283,17 @@ struct SceneGenSpec {
   double size = 0.0;            // workspace side; 0 = chosen from the object count
   std::uint64_t seed = 1;
 };
-// Deterministic in spec (seed included); throws UsageError for a bad spec.
-Scene generate_scene(const SceneGenSpec& spec);
+// What one generate_scene call spent (counted, for tests and benchmarks).
+struct SceneGenStats {
+  int draws = 0;             // whole scenes drawn (meta.generator.attempt + 1)
+  long candidates = 0;       // candidate placements drawn
+  int local_checks = 0;      // neighbourhood sub-scenes tested for a removal order
+  int local_rejections = 0;  // candidates whose neighbourhood had none
+  int full_checks = 0;       // whole-scene feasibility tests (one oracle build each)
+};
+// Deterministic in spec (seed included); throws UsageError for a bad spec or
+// a room too full for the objects (a placement or draw budget ran out).
+Scene generate_scene(const SceneGenSpec& spec, SceneGenStats* stats = nullptr);
 
 // The paper's first author's test-case text format (docs/scene.md#import).
 // exit_specs: "top", "bottom", "left", "right" (midpoint of that side) or
