@@ -55,6 +55,8 @@ run solve-mcts "$CRP" solve "$D/greedy-trap.json" --solver mcts --seed 3 -o mcts
 run solve-beam "$CRP" solve "$D/greedy-trap.json" --solver beam -o beam.json; file beam.json
 run solve-dp "$CRP" solve "$D/greedy-trap.json" --solver dp -o dp.json; file dp.json
 run pddl "$CRP" export pddl "$D/fig-example.json" domain.pddl problem.pddl; file domain.pddl; file problem.pddl
+run gen-abstract "$CRP" gen abstract --preset hard --objects 30 --seed 4 -o hard30.big.json; file hard30.big.json
+run gen-abstract-bad "$CRP" gen abstract --preset hard --req-prob 2 -o bad.json; file bad.json
 run solve-bad-solver "$CRP" solve "$D/fig-example.json" --solver nosuch
 run solve-missing "$CRP" solve "$WORK/none.json"
 # scripts/demo.sh, steps 1-4: the Fig. 4 formula through the reduction.
