@@ -3,7 +3,9 @@
 // (overlapping or not), all eight combinations, with optional static
 // obstacles and Tetris-like pieces, 1-4 exits. Deterministic in the seed:
 // a splitmix64 stream and our own uniform/normal draws (no std distributions,
-// whose output differs between standard libraries).
+// whose output differs between standard libraries). Only feasible scenes are
+// returned; neighbourhood sub-scenes reject infeasible draws or candidates
+// early, within counted budgets (docs/scene.md, "crp scene gen").
 #include "plane.hpp"
 
 #include <crp/geometry.hpp>
