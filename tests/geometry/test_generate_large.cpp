@@ -117,7 +117,7 @@ TEST_CASE("a room too full for the objects is a usage error within the budget", 
   }
 }
 
-TEST_CASE("small scenes keep their whole-draw seeds; doomed draws cost no oracle build", "[generate]") {
+TEST_CASE("small scenes keep their whole-draw seeds, and doomed draws cost no oracle build", "[generate]") {
   // SAO-20 seed 1 has always been the fourth whole draw (meta attempt 3):
   // the first three are doomed by a neighbourhood check, so only the
   // fourth is tested as a whole scene.

@@ -47,7 +47,7 @@ TEST_CASE("random_preset: an unknown name is a usage error naming it and the val
   CHECK_THROWS_AS(random_preset(""), UsageError);
 }
 
-TEST_CASE("random_instance stores the preset; without one meta.generator is as before") {
+TEST_CASE("random_instance stores the preset, and without one meta.generator is as before") {
   RandomSpec s = random_preset("hard");
   s.objects = 200;
   s.seed = 11;
