@@ -81,7 +81,8 @@ class Search {
   kit::Budget budget_;
   int n_, E_;
   exact::BoundModel bounds_;
-  exact::BoundFrame frame_;  // the bound's work for the set being expanded
+  exact::BoundFrame frame_;  // the bound's work for the set being expanded (and its counters)
+  bool potentials_ = true;   // the reduced view is still in use
   SetTable nodes_;
   std::vector<Entry> heap_;
   ObjectSet cur_, next_;     // the set being expanded and its successor
@@ -231,7 +232,12 @@ void Search::expand(const Entry& top) {
         break;
       }
   }
-  bounds_.prepare(cur_, e, frame_);
+  bounds_.prepare(cur_, e, frame_, potentials_);
+  // The reduced view costs an ascent per expansion; where it has decided
+  // under 1% of the successors' bounds after 4096 expansions (gadget
+  // instances, where the exit-visiting bound is already the stronger), it
+  // is switched off. Dropping a view only lowers h: still admissible.
+  if (potentials_ && budget_.expanded() == 4096 && frame_.last_view_won * 100 < frame_.bounded) potentials_ = false;
   for (const auto& m : moves_) relax(top, m, depth);
 }
 

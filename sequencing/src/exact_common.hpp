@@ -95,6 +95,7 @@ struct BoundFrame {
   static constexpr int kViews = 2;
   static constexpr int kSubsets = 1 << kMaxBoundExits;
   int views = 0;
+  std::uint64_t bounded = 0, last_view_won = 0;    // successors bounded; those where the last view was the max
   double simple = 0.0;                              // sum of cheapest over objects not in S
   double pi[kViews][kMaxBoundExits] = {};           // the view's exit potentials
   double sum[kViews][kSubsets] = {};                // sum over objects not in S of finite m~_k(V)
@@ -108,12 +109,14 @@ class BoundModel {
   BoundModel(const Problem& p, int level, int ascent = 24);
   // The bound of (removed, exit), from scratch.
   double lower_bound(const ObjectSet& removed, int exit) const;
-  // The work for set `removed` (the robot at `exit` picks the potentials).
-  void prepare(const ObjectSet& removed, int exit, BoundFrame& f) const;
+  // The work for set `removed` (the robot at `exit` picks the potentials);
+  // `potentials` false skips the reduced view (level 1 only).
+  void prepare(const ObjectSet& removed, int exit, BoundFrame& f, bool potentials = true) const;
   // The bound of the frame's own set with the robot at `exit`.
   double evaluate(const BoundFrame& f, int exit) const;
   // The bound of the frame's set plus `object` with the robot at `exit`.
-  double successor(const BoundFrame& f, int object, int exit) const;
+  // Counts in f how often the reduced view decided the value.
+  double successor(BoundFrame& f, int object, int exit) const;
   double simple(const ObjectSet& removed) const { return kit::remaining_bound(cheap_, removed); }
   // Free-removal threshold of object k: min over its bounds o of
   // c(o) - travel*(a_o, b_o) (docs/solvers.md "Free-removal rule").

@@ -187,7 +187,7 @@ void BoundModel::fill_view(const int* rem, int nrem, int view, BoundFrame& f) co
   }
 }
 
-void BoundModel::prepare(const ObjectSet& removed, int exit, BoundFrame& f) const {
+void BoundModel::prepare(const ObjectSet& removed, int exit, BoundFrame& f, bool potentials) const {
   f.simple = simple(removed);
   f.views = 0;
   if (level_ < kBoundExits) return;
@@ -195,7 +195,7 @@ void BoundModel::prepare(const ObjectSet& removed, int exit, BoundFrame& f) cons
   for (int x = 0; x < e_; ++x) f.pi[0][x] = 0.0;
   fill_view(rem.data(), rem.count(), 0, f);
   f.views = 1;
-  if (level_ < kBoundPotentials) return;
+  if (level_ < kBoundPotentials || !potentials) return;
   std::vector<double> pi = pi_root_;
   ascend(rem.data(), rem.count(), exit, pi, ascent_, kStateStep);
   for (int x = 0; x < e_; ++x) f.pi[1][x] = pi[x];
@@ -214,9 +214,11 @@ double BoundModel::evaluate(const BoundFrame& f, int exit) const {
   return h;
 }
 
-double BoundModel::successor(const BoundFrame& f, int object, int exit) const {
+double BoundModel::successor(BoundFrame& f, int object, int exit) const {
   double h = f.simple - cheap_.min_cost[object];
+  double before_last = h;
   for (int w = 0; w < f.views; ++w) {
+    if (w == f.views - 1) before_last = h;
     double m = kInf;
     for (int v = 0; v < (1 << e_); ++v) {
       if (!in(v, exit)) continue;
@@ -227,6 +229,8 @@ double BoundModel::successor(const BoundFrame& f, int object, int exit) const {
     }
     h = std::max(h, m);
   }
+  ++f.bounded;
+  if (f.views > 1 && h > before_last) ++f.last_view_won;
   return h;
 }
 
