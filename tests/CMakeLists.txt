@@ -47,7 +47,7 @@ crp_test(test_sequencing sequencing
   LIBS crp_sequencing)
 
 crp_test(test_geometry geometry
-  SOURCES geometry/test_clusters.cpp geometry/test_generate.cpp geometry/test_manifest_scenes.cpp
+  SOURCES geometry/test_clusters.cpp geometry/test_generate.cpp geometry/test_grasp_windows.cpp geometry/test_manifest_scenes.cpp
           geometry/test_oracle.cpp geometry/test_oracle_stages.cpp geometry/test_paths.cpp geometry/test_scene.cpp
           geometry/test_voronoi.cpp
   LIBS crp_geometry)

@@ -1,6 +1,9 @@
 // Grasps and base poses (paper Section 3.2): which grasps the fingers can
 // take without hitting the workspace, obstacles or the object itself, which
 // objects they (or stacking) wait for, and where the base stands for each.
+// Candidates are the uniform samples plus one per exact grasp window
+// (docs/scene.md, "Exact grasp windows"), so whether an object can be
+// grasped in a state never depends on `grasp_positions`.
 #include "bases.hpp"
 
 #include "internal.hpp"
@@ -8,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace crp::geo::detail {
 
@@ -69,6 +73,191 @@ void add_poses(const Scene& s, const CSpace& cs, VisGraph& vg, int k, int gi, co
     }
 }
 
+// ---------------------------------------------------- exact windows ---
+// docs/scene.md, "Exact grasp windows": along each pair span the fingers and
+// every base pose translate linearly in u, so their blocker sets are constant
+// between the parameters where a moving polygon touches a static one.
+
+// Windows narrower than this (in units of the scene tolerance) are touching
+// contacts, dropped: the predicates cannot tell them from a collision.
+constexpr double kWindowEps = 100.0;
+
+struct Ctx {
+  const Scene& s;
+  const CSpace& cs;
+  int k;
+  std::vector<int> cover;  // objects stacked on k
+};
+
+pl::Box swept_box(const Polygon& F, Point v, double lo, double hi) {
+  pl::Box b;
+  for (const Point& p : F) {
+    b.add(p + lo * v);
+    b.add(p + hi * v);
+  }
+  return b;
+}
+
+// Parameters u in (u0, u1) where a finger of the span starts or stops
+// touching the room's boundary, an obstacle, k itself or an object at k's
+// level or above.
+void finger_events(const Ctx& c, const PairSpan& sp, const Grasp& ref, std::vector<double>& out) {
+  const double lo = sp.u0 - sp.ref, hi = sp.u1 - sp.ref;
+  std::vector<double> tau;
+  for (int f = 0; f < 2; ++f) {
+    const Point v = f == 0 ? sp.t : sp.v2;
+    const pl::Box fb = swept_box(ref.finger[f], v, lo, hi);
+    auto against = [&](const Polygon& Q) {
+      if (fb.overlaps(box_of(Q), c.cs.eps)) translation_events(ref.finger[f], v, Q, lo, hi, tau);
+    };
+    against(c.s.workspace);
+    for (const auto& o : c.s.obstacles) against(o);
+    for (std::size_t j = 0; j < c.s.objects.size(); ++j)
+      if (static_cast<int>(j) == c.k || c.s.objects[j].level >= c.s.objects[c.k].level) against(c.s.objects[j].shape);
+  }
+  for (double t : tau) out.push_back(sp.ref + t);
+}
+
+// Parameters where the base pose at `at_ref` (for u = ref), moving by vc per
+// unit of u, crosses the room's boundary or a grown obstacle's.
+void base_events(const Ctx& c, const PairSpan& sp, Point at_ref, Point vc, std::vector<double>& out) {
+  const double lo = sp.u0 - sp.ref, hi = sp.u1 - sp.ref;
+  const Polygon pt{at_ref};
+  const pl::Box bb = swept_box(pt, vc, lo, hi);
+  std::vector<double> tau;
+  translation_events(pt, vc, c.cs.workspace, lo, hi, tau);
+  for (const auto& co : c.cs.cobs)
+    if (co.box.overlaps(bb, c.cs.eps)) translation_events(pt, vc, co.poly, lo, hi, tau);
+  for (double t : tau) out.push_back(sp.ref + t);
+}
+
+// The grasp at u on span sp with its base in direction `dir` (relative to the
+// grasp axis): its blocker set (cover, fingers, base disc), or none when
+// static geometry or k itself makes it unusable.
+std::optional<std::vector<int>> status_at(const Ctx& c, const PairSpan& sp, double u, Point dir, Grasp* out) {
+  const SceneObject& ok = c.s.objects[c.k];
+  std::size_t partner = 0;
+  auto gr = grasp_at(ok.shape, c.s.gripper, sp.edge, u, c.s.planner.antipodal_tolerance, c.cs.eps, &partner);
+  if (!gr || partner != sp.partner) return std::nullopt;
+  std::vector<int> b = c.cover;
+  if (!finger_blockers(c.s, c.k, *gr, c.cs.eps, b)) return std::nullopt;
+  bool blocked = false;
+  const std::vector<int> nb = c.cs.point_blockers(gr->centre + c.s.gripper.reach * dir, blocked);
+  if (blocked || std::binary_search(nb.begin(), nb.end(), c.k)) return std::nullopt;
+  merge_into(b, nb);
+  if (out) *out = *gr;
+  return b;
+}
+
+// A maximal stretch of a span on which one base direction's candidate has
+// one blocker set; `safe` is the middle of its widest elementary interval.
+struct Run {
+  double u0 = 0.0, u1 = 0.0, safe = 0.0, widest = 0.0;
+  std::vector<int> blockers;
+  bool joins_next = false;  // the next run starts where this one ends (no unusable stretch between)
+};
+
+// Does run a need strictly more objects gone than run b?
+bool needs_more(const Run& a, const Run& b) {
+  return a.blockers.size() > b.blockers.size() &&
+         std::includes(a.blockers.begin(), a.blockers.end(), b.blockers.begin(), b.blockers.end());
+}
+
+// Drops every run that needs strictly more than a run next to it: whenever
+// it is clear, so is that neighbour, in the same clear interval. Chains end
+// at a kept run (the inclusion is strict), so every clear interval of every
+// state still holds a kept run, hence a candidate.
+std::vector<Run> drop_dominated(std::vector<Run> runs) {
+  std::vector<Run> kept;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const bool left = i > 0 && runs[i - 1].joins_next && needs_more(runs[i], runs[i - 1]);
+    const bool right = i + 1 < runs.size() && runs[i].joins_next && needs_more(runs[i], runs[i + 1]);
+    if (!left && !right) kept.push_back(runs[i]);
+  }
+  return kept;
+}
+
+std::vector<Run> runs_of(const Ctx& c, const PairSpan& sp, Point dir, std::vector<double> cuts) {
+  cuts.push_back(sp.u0);
+  cuts.push_back(sp.u1);
+  std::sort(cuts.begin(), cuts.end());
+  const double weps = kWindowEps * c.cs.eps;
+  std::vector<Run> runs;
+  bool open = false;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double x0 = cuts[i], x1 = cuts[i + 1];
+    if (x1 - x0 <= weps) continue;
+    const double mid = 0.5 * (x0 + x1);
+    auto st = status_at(c, sp, mid, dir, nullptr);
+    if (!st) {
+      open = false;
+      continue;
+    }
+    if (open && runs.back().blockers == *st) {
+      runs.back().u1 = x1;
+    } else {
+      if (open) runs.back().joins_next = true;
+      runs.push_back(Run{x0, x1, mid, 0.0, std::move(*st)});
+      open = true;
+    }
+    if (x1 - x0 > runs.back().widest) runs.back().widest = x1 - x0, runs.back().safe = mid;
+  }
+  return drop_dominated(std::move(runs));
+}
+
+// Does some candidate of k already stand inside run `rn` (same blocker set,
+// base on the run's open stretch of the base line)?
+bool represented(const VisGraph& vg, const std::vector<BaseCand>& have, const Run& rn, Point at_ref, Point vc,
+                 double ref, double scale) {
+  const double v2 = dot(vc, vc);
+  for (const BaseCand& bc : have) {
+    if (bc.blockers != rn.blockers) continue;
+    const Point p = vg.nodes[bc.node].p;
+    const double u = ref + dot(p - at_ref, vc) / v2;
+    if (u <= rn.u0 || u >= rn.u1) continue;
+    if (dist(p, at_ref + (u - ref) * vc) <= 1e-6 * scale) return true;
+  }
+  return false;
+}
+
+// Adds one candidate per run of every span and base direction of object k
+// that no existing candidate represents (after the uniform samples, so their
+// grasp and node indices stay as they were).
+void add_windows(const Scene& s, const CSpace& cs, VisGraph& vg, int k, Reach& r) {
+  const Ctx c{s, cs, k, stacked_on(s, k, cs.eps)};
+  const double deg = std::acos(-1.0) / 180.0;
+  const Polygon& P = s.objects[k].shape;
+  for (const PairSpan& sp : pair_spans(P, s.gripper, s.planner.antipodal_tolerance, cs.eps)) {
+    auto ref = grasp_at(P, s.gripper, sp.edge, sp.ref, s.planner.antipodal_tolerance, cs.eps, nullptr);
+    if (!ref) continue;
+    std::vector<double> fcuts;
+    finger_events(c, sp, *ref, fcuts);
+    const Point vc = 0.5 * (sp.t + sp.v2);
+    for (int side : {1, -1})
+      for (double ang : s.planner.base_angles) {
+        const Point dir = rotate(static_cast<double>(side) * ref->axis, ang * deg);
+        const Point at_ref = ref->centre + s.gripper.reach * dir;
+        std::vector<double> cuts = fcuts;
+        base_events(c, sp, at_ref, vc, cuts);
+        for (Run& rn : runs_of(c, sp, dir, std::move(cuts))) {
+          if (represented(vg, r.bases[k], rn, at_ref, vc, sp.ref, sp.u1 - sp.u0 + s.gripper.reach)) continue;
+          Grasp gr;
+          double u = 0.5 * (rn.u0 + rn.u1);
+          auto st = status_at(c, sp, u, dir, &gr);
+          if (!st || *st != rn.blockers) st = status_at(c, sp, u = rn.safe, dir, &gr);
+          if (!st || *st != rn.blockers) continue;  // cannot happen between events; keep the old set then
+          Node nd;
+          nd.kind = kBase;
+          nd.p = gr.centre + s.gripper.reach * dir;
+          const int id = vg.add_node(cs, nd);
+          if (id < 0) continue;
+          r.grasps[k].push_back(gr);
+          r.bases[k].push_back(BaseCand{id, static_cast<int>(r.grasps[k].size()) - 1, std::move(*st)});
+        }
+      }
+  }
+}
+
 }  // namespace
 
 Reach build_bases(const Scene& s, const CSpace& cs, VisGraph& vg) {
@@ -86,6 +275,7 @@ Reach build_bases(const Scene& s, const CSpace& cs, VisGraph& vg) {
       add_poses(s, cs, vg, k, static_cast<int>(gi), r.grasps[k][gi], fb, r.bases[k]);
     }
   }
+  for (int k = 0; k < n; ++k) add_windows(s, cs, vg, k, r);
   return r;
 }
 

@@ -60,9 +60,11 @@ TEST_CASE("a grasp is blocked by a neighbour inside its finger clearance", "[ora
   json j = test::room();
   j["planner"] = {{"grasp_positions", 1}, {"base_angles", {0}}};
   j["objects"].push_back(test::rect("a", 500, 500, 145, 30, 0));
-  // c stands 8 above a's top side: closer than the 14-deep finger, and
-  // exactly where a's only grasp (at the middle of its long side) puts it.
-  j["objects"].push_back(test::rect("c", 500, 515 + 8 + 72.5, 145, 30, 90));
+  // c lies 8 above a's top side, along all of it: closer than the 14-deep
+  // finger wherever a grasp on that side puts it (an upright c would leave
+  // grasp windows beside it, which the exact windows find). c overhangs a's
+  // right end, where c itself can be grasped.
+  j["objects"].push_back(test::rect("c", 530, 515 + 8 + 15, 200, 30, 0));
   Scene s = parse_scene(j);
   SceneProblem p(s);
   REQUIRE(p.grasps(0).size() == 1);
@@ -79,7 +81,7 @@ TEST_CASE("a grasp is blocked by a neighbour inside its finger clearance", "[ora
   CHECK(d.base.at.y == Approx(452));
   CHECK(d.cost == Approx(2 * std::hypot(0.0, 452.0)));
   // Moving c 10 further away clears the finger.
-  j["objects"][1]["rectangle"]["center"] = {500, 515 + 18 + 72.5};
+  j["objects"][1]["rectangle"]["center"] = {530, 515 + 18 + 15};
   SceneProblem q(parse_scene(j));
   CHECK(offers(q, none, 0));
 }
