@@ -200,7 +200,9 @@ class SceneProblem final : public Problem {
   std::vector<int> exit_regions() const override;
 
   const Scene& scene() const;                        // immutable data: thread-safe
-  // Every grasp sampled for object k (before any clearance check). Thread-safe.
+  // Every grasp candidate of object k: the uniform samples (before any
+  // clearance check), then one per exact grasp window that no other
+  // candidate represents (docs/scene.md, "Exact grasp windows"). Thread-safe.
   const std::vector<Grasp>& grasps(int k) const;
   // Grasp, base pose and paths realising option `option` of object k with
   // `removed` gone; ok=false when that option is unavailable. Thread-safe,
