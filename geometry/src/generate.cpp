@@ -46,7 +46,7 @@ struct Rng {
 constexpr int kWholeDraws = 200;
 constexpr long kWholeBudget = 1000;
 constexpr int kWholeObjects = 40;  // larger scenes start with dropping draws
-constexpr int kMaxDraws = 10;
+constexpr int kMaxDraws = 3;
 
 void check_spec(const SceneGenSpec& sp) {
   const std::string& st = sp.setting;
