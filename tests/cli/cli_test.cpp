@@ -133,7 +133,9 @@ TEST_CASE("crp solve: usage errors exit 2 and write nothing") {
   for (const std::string& args :
        {std::string("--solver nope"), std::string("--solver lookahead:k=99"), std::string("--solver dp:x=1"),
         std::string("--solver lookahead:k=two"), std::string("--time-limit -1"), std::string("--time-limit abc"),
-        std::string("--max-states 0"), std::string("--seed -5"), std::string("--bogus")}) {
+        std::string("--max-states 0"), std::string("--seed -5"), std::string("--bogus"),
+        std::string("--max-memory 12X"), std::string("--max-memory 512K"), std::string("--max-memory -1G"),
+        std::string("--max-memory 99999999999T")}) {
     INFO(args);
     Run r = run_crp("solve " + q(data("fig-example.json")) + " " + args + " -o " + q(out));
     CHECK(r.code == 2);
@@ -145,6 +147,23 @@ TEST_CASE("crp solve: usage errors exit 2 and write nothing") {
   CHECK(run_crp("solve").code == 2);
   CHECK(run_crp("").code == 2);
   CHECK(run_crp("frobnicate").code == 2);
+}
+
+TEST_CASE("crp solve --max-memory: a tiny cap stops astar cleanly with memory-limit and its bound") {
+  const std::string out = tmp("memcap.json");
+  // A 30-object hard instance needs far more than 1 MiB of tables; the
+  // process itself holds more than 1M too, so the cap is met at once.
+  const std::string inst = tmp("memcap-instance.json");
+  crp::RandomSpec spec = crp::random_preset("hard");
+  spec.objects = 30;
+  write(inst, crp::instance_to_json(crp::random_instance(spec)).dump());
+  Run r = run_crp("solve " + q(inst) + " --max-memory 1M -o " + q(out));
+  REQUIRE(r.code == 0);
+  const auto plan = nlohmann::json::parse(slurp(out));
+  CHECK(plan["status"] == "feasible");
+  CHECK(plan["stop_reason"] == "memory-limit");
+  CHECK(plan["lower_bound"].get<double>() <= plan["cost"].get<double>());
+  CHECK(run_crp("solve " + q(data("fig-example.json")) + " --max-memory 4G -o " + q(out)).code == 0);
 }
 
 TEST_CASE("crp solve: bad input exits 3 with one message naming the place and no output file") {
