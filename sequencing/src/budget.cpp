@@ -52,10 +52,13 @@ bool Budget::hit(std::uint64_t stored, std::uint64_t bytes) {
     return true;
   }
   if (over_caps(stored, bytes)) return true;
-  const bool tick = checks_++ % clock_every_ == 0;  // the clock and /proc are read on ticks only
+  // The clock is read at every check (a vDSO call, tens of nanoseconds), so
+  // a time limit is overshot by at most one expansion; /proc is read on
+  // ticks only.
+  const bool tick = checks_++ % clock_every_ == 0;
   if (tick && lim_.max_resident != UINT64_MAX && resident_bytes() >= lim_.max_resident)
     reason_ = "memory-limit";
-  else if (tick && lim_.time_limit_s != kInf && elapsed() >= lim_.time_limit_s)
+  else if (lim_.time_limit_s != kInf && elapsed() >= lim_.time_limit_s)
     reason_ = "time-limit";
   return !reason_.empty();
 }

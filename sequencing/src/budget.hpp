@@ -3,8 +3,9 @@
 // same rule in dp, astar and the Section 5.2 heuristics. A solver calls
 // spend() before each expansion (its own unit, documented in the solver)
 // with the states and bytes it holds at that moment; a limit L on a quantity
-// q is hit when q >= L. The process's resident memory is read with the
-// clock against max_resident, so the cap holds for the oracle's caches too.
+// q is hit when q >= L. The clock is read at every check; the process's
+// resident memory (against max_resident, so the cap holds for the oracle's
+// caches too) on every `clock_every`-th.
 // Once hit, the budget stays spent and reason() names the limit with the
 // stop_reason strings of crp::Result. Not a public header.
 #pragma once
@@ -19,10 +20,10 @@ namespace crp::kit {
 
 class Budget {
  public:
-  // The wall clock and the resident memory are read on the first check and
-  // then on every `clock_every`-th one (the exact solvers expand cheap
-  // states and pass 256; the heuristics read them at every check). Counted
-  // limits are exact.
+  // The resident memory is read on the first check and then on every
+  // `clock_every`-th one (the exact solvers expand cheap states and pass
+  // 256; the heuristics read it at every check); the wall clock at every
+  // check. Counted limits are exact.
   explicit Budget(const Limits& lim, unsigned clock_every = 1);
 
   // Checks every limit against the expansions spent so far and the given
