@@ -126,9 +126,8 @@ class BoundModel {
   const std::vector<double>& root_potentials() const { return pi_root_; }
 
  private:
-  void ascend(const int* rem, int nrem, int exit, std::vector<double>& pi, int iterations, double step0) const;
-  double flow_dual(const int* rem, int nrem, int exit, const std::vector<double>& pi,
-                   std::vector<double>* grad) const;
+  void ascend(const int* rem, int nrem, int exit, double* pi, int iterations, double step0) const;
+  double flow_dual(const int* rem, int nrem, int exit, const double* pi, double* grad) const;
   double reduced_min_in(int k, const double* pi, int v) const;
   void fill_view(const int* rem, int nrem, int view, BoundFrame& f) const;
 

@@ -59,7 +59,7 @@ BoundModel::BoundModel(const Problem& p, int level, int ascent)
   pi_root_.assign(e_, 0.0);
   if (level_ >= kBoundPotentials) {
     const Remaining all(ObjectSet(n_), n_);
-    ascend(all.data(), all.count(), p.start(), pi_root_, kRootIterations, kRootStep);
+    ascend(all.data(), all.count(), p.start(), pi_root_.data(), kRootIterations, kRootStep);
   }
 }
 
@@ -67,9 +67,8 @@ BoundModel::BoundModel(const Problem& p, int level, int ascent)
 // `exit`: sum over them of min over bounds (c - pi_a + pi_b), plus
 // pi_exit - max pi. It is a lower bound whenever pi_x - pi_y <= travel*(x,y)
 // (docs/solvers.md "Bounds"). `grad` gets a supergradient.
-double BoundModel::flow_dual(const int* rem, int nrem, int exit, const std::vector<double>& pi,
-                             std::vector<double>* grad) const {
-  grad->assign(e_, 0.0);
+double BoundModel::flow_dual(const int* rem, int nrem, int exit, const double* pi, double* grad) const {
+  std::fill(grad, grad + e_, 0.0);
   double v = 0.0;
   for (int i = 0; i < nrem; ++i) {
     double best = kInf;
@@ -80,27 +79,28 @@ double BoundModel::flow_dual(const int* rem, int nrem, int exit, const std::vect
     }
     if (best == kInf) return kInf;
     v += best;
-    (*grad)[a] -= 1.0;
-    (*grad)[b] += 1.0;
+    grad[a] -= 1.0;
+    grad[b] += 1.0;
   }
-  const int top = static_cast<int>(std::max_element(pi.begin(), pi.end()) - pi.begin());
-  (*grad)[exit] += 1.0;
-  (*grad)[top] -= 1.0;
+  const int top = static_cast<int>(std::max_element(pi, pi + e_) - pi);
+  grad[exit] += 1.0;
+  grad[top] -= 1.0;
   return v + pi[exit] - pi[top];
 }
 
 // Projected supergradient ascent on flow_dual from `pi` (which must be
-// feasible); leaves the best feasible pi seen in `pi`. Any feasible pi is
-// admissible, so the ascent need not converge. Deterministic.
-void BoundModel::ascend(const int* rem, int nrem, int exit, std::vector<double>& pi, int iterations,
-                        double step0) const {
+// feasible; e_ entries); leaves the best feasible pi seen in `pi`. Any
+// feasible pi is admissible, so the ascent need not converge. Deterministic.
+// Runs once per expansion: no heap allocation.
+void BoundModel::ascend(const int* rem, int nrem, int exit, double* pi, int iterations, double step0) const {
   if (scale_ <= 0.0) return;
-  std::vector<double> cur = pi, grad;
-  double best = flow_dual(rem, nrem, exit, cur, &grad);
+  double cur[kMaxBoundExits], grad[kMaxBoundExits];
+  std::copy(pi, pi + e_, cur);
+  double best = flow_dual(rem, nrem, exit, cur, grad);
   if (best == kInf) return;
   for (int it = 0; it < iterations; ++it) {
     double norm = 0.0;
-    for (double g : grad) norm += g * g;
+    for (int x = 0; x < e_; ++x) norm += grad[x] * grad[x];
     if (norm == 0.0) return;
     const double step = step0 * scale_ / std::sqrt(norm * (1.0 + it));
     for (int x = 0; x < e_; ++x) cur[x] += step * grad[x];
@@ -108,8 +108,11 @@ void BoundModel::ascend(const int* rem, int nrem, int exit, std::vector<double>&
     for (int round = 0; round < e_; ++round)
       for (int x = 0; x < e_; ++x)
         for (int y = 0; y < e_; ++y) cur[x] = std::min(cur[x], cur[y] + t_[x][y]);
-    const double v = flow_dual(rem, nrem, exit, cur, &grad);
-    if (v > best) best = v, pi = cur;
+    const double v = flow_dual(rem, nrem, exit, cur, grad);
+    if (v > best) {
+      best = v;
+      std::copy(cur, cur + e_, pi);
+    }
   }
 }
 
@@ -196,9 +199,8 @@ void BoundModel::prepare(const ObjectSet& removed, int exit, BoundFrame& f, bool
   fill_view(rem.data(), rem.count(), 0, f);
   f.views = 1;
   if (level_ < kBoundPotentials || !potentials) return;
-  std::vector<double> pi = pi_root_;
-  ascend(rem.data(), rem.count(), exit, pi, ascent_, kStateStep);
-  for (int x = 0; x < e_; ++x) f.pi[1][x] = pi[x];
+  std::copy(pi_root_.begin(), pi_root_.end(), f.pi[1]);
+  ascend(rem.data(), rem.count(), exit, f.pi[1], ascent_, kStateStep);
   fill_view(rem.data(), rem.count(), 1, f);
   f.views = 2;
 }
