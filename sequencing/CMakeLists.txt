@@ -11,6 +11,7 @@ add_library(crp_sequencing STATIC
   src/exit_bound.cpp
   src/greedy.cpp
   src/heuristic_common.cpp
+  src/landmarks.cpp
   src/lookahead.cpp
   src/mcts.cpp
   src/plan.cpp

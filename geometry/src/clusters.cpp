@@ -394,6 +394,9 @@ void ClusteredProblem::available(const ObjectSet& removed, std::vector<Move>& ou
   inner_.available(removed, out);
 }
 const std::vector<OptionBound>& ClusteredProblem::bounds(int object) const { return inner_.bounds(object); }
+std::vector<RequirementBound> ClusteredProblem::requirement_bounds(int object) const {
+  return inner_.requirement_bounds(object);
+}
 std::string ClusteredProblem::object_name(int k) const { return inner_.object_name(k); }
 std::string ClusteredProblem::exit_name(int e) const { return inner_.exit_name(e); }
 std::vector<int> ClusteredProblem::exit_regions() const { return inner_.exit_regions(); }

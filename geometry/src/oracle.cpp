@@ -13,8 +13,11 @@
 
 #include <crp/geometry.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <mutex>
+#include <tuple>
 
 namespace crp::geo {
 
@@ -26,6 +29,7 @@ struct SceneProblem::Impl {
   mutable Counters counters;
   mutable std::once_flag bounds_once;
   mutable std::vector<std::vector<OptionBound>> bounds;  // written once, under bounds_once
+  mutable std::vector<std::vector<RequirementBound>> req_bounds;  // the same, with requirements
   mutable std::mutex cache_mutex;                        // guards the two caches
   mutable StateCache cache;
   mutable ProjectionMemo memo;
@@ -40,6 +44,7 @@ struct SceneProblem::Impl {
   // Lower bounds: each object with every other object removed (monotonicity).
   void compute_bounds() const {
     bounds.resize(p.n);
+    req_bounds.resize(p.n);
     for (int k = 0; k < p.n; ++k) {
       ObjectSet R(p.n);
       for (int j = 0; j < p.n; ++j)
@@ -48,7 +53,43 @@ struct SceneProblem::Impl {
       std::vector<Move> mv;
       moves_for(p, R, D, k, mv);
       for (const auto& m : mv) bounds[k].push_back(OptionBound{m.enter, m.leave, m.cost});
+      req_bounds[k] = requirement_entries(k, D);
     }
+  }
+
+  // Object k's requirement bounds (RequirementBound, crp/problem.hpp): per
+  // base pose and exit pair, the pose's cost with every other object gone and
+  // its blockers (fingers, base disc, objects on top) as requirements; only
+  // the cheapest entry per (enter, leave, blockers) is kept, and an entry is
+  // dropped when one with fewer blockers is as cheap. Path blockers are
+  // left out (a subset of the requirements is still sound).
+  std::vector<RequirementBound> requirement_entries(int k, const ExitDists& D) const {
+    std::map<std::tuple<int, int, std::vector<int>>, double> best;
+    for (const BaseCand& bc : p.reach.bases[k])
+      for (int a = 0; a < p.E; ++a)
+        for (int b = 0; b < p.E; ++b) {
+          const double c = D[a][bc.node] + D[b][bc.node];
+          if (!std::isfinite(c)) continue;
+          auto [it, fresh] = best.try_emplace({a, b, bc.blockers}, c);
+          if (!fresh) it->second = std::min(it->second, c);
+        }
+    std::vector<RequirementBound> all;
+    for (const auto& [key, c] : best) all.push_back(RequirementBound{std::get<0>(key), std::get<1>(key), c, std::get<2>(key)});
+    std::vector<RequirementBound> out;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      bool dominated = false;
+      for (std::size_t j = 0; j < all.size() && !dominated; ++j) {
+        if (i == j || all[j].enter != all[i].enter || all[j].leave != all[i].leave) continue;
+        if (all[j].cost > all[i].cost) continue;
+        if (!std::includes(all[i].requires_.begin(), all[i].requires_.end(), all[j].requires_.begin(),
+                           all[j].requires_.end()))
+          continue;
+        // j covers i; of two equal entries the earlier one stays.
+        dominated = all[j].requires_.size() < all[i].requires_.size() || all[j].cost < all[i].cost || j < i;
+      }
+      if (!dominated) out.push_back(all[i]);
+    }
+    return out;
   }
 
   // Every unremoved object's moves in R, through the projection memo: the
@@ -100,6 +141,11 @@ std::string SceneProblem::exit_name(int e) const { return impl_->p.s.exits[e].na
 const std::vector<OptionBound>& SceneProblem::bounds(int object) const {
   std::call_once(impl_->bounds_once, [this] { impl_->compute_bounds(); });
   return impl_->bounds[object];
+}
+
+std::vector<RequirementBound> SceneProblem::requirement_bounds(int object) const {
+  std::call_once(impl_->bounds_once, [this] { impl_->compute_bounds(); });
+  return impl_->req_bounds[object];
 }
 
 OracleStats SceneProblem::stats() const {

@@ -153,6 +153,7 @@ class Layout {
   double W_ = 0;
   double rho_ = 0;      // the planner's grown robot radius (16-gon)
   double Hh_ = 0, Y0_ = 0, R_ = 0, F_ = 0, yo_ = 0, Ytop_ = 0, ud_ = 0, xW_ = 0, yL_ = 0;
+  double local_trip_ = 0;  // three exits: the largest local round trip from M (widen_side_columns)
   int rows_ = 1;
   std::vector<Shape> shapes_;
   std::vector<Rect> obstacles_;
@@ -171,6 +172,7 @@ class Layout {
   std::pair<double, double> island_y_{0, 0};
   void fold(int n, const std::vector<int>& prow_of);
   void fold_walls();
+  void widen_side_columns();
   std::vector<Tab> tabs_;
 
   // The reduced instance's pieces, indexed (index_pieces) and the rows of the
@@ -475,6 +477,23 @@ void Layout::clause_gadgets() {
   }
 }
 
+// Three exits: L's and R's columns are widened so that every round trip from
+// a side exit is longer than every local round trip from M. A connection's
+// two cheap ends (inner from M, outer from its side) are both 2 eps in the
+// reading; here they differ by small terms, and with the side's the cheaper,
+// the inner end at M is never a free removal (docs/solvers.md) and astar
+// must branch on every connection. With the side's the dearer, the inner end
+// at M is free; the threshold pays for the extra width (docs/reduction.md).
+void Layout::widen_side_columns() {
+  double local = 0;
+  for (const Tab& t : tabs_) {
+    const double u = std::fabs((t.x0 + t.x1) / 2);
+    if (!t.outer && u < W_ / 2 && std::fabs(u - w1_) >= 2 * QC) local = std::max(local, trip_bound(0, t));
+  }
+  local_trip_ = local;
+  xW_ -= local / 2 + 100;
+}
+
 // §4.4 static obstacles (Fig. 6): wall over the hall, block walls, filler, chicanes.
 void Layout::walls() {
   const double w2 = W_ - w1_;
@@ -489,9 +508,18 @@ void Layout::walls() {
     // reading, where only travel outside joins the exits' neighbourhoods
     // (docs/reduction.md). Two walls each, over and under.
     // Folded (two exits), the ways round outside grow by the stack's height
-    // twice over, so more chicanes are needed.
+    // twice over, so more chicanes are needed; and the way inside must also
+    // exceed the way outside by a local half trip (up to `local` from M's
+    // column round the bend into the hall's middle zone), or every local
+    // piece gets a jump M -> S through the hall that undercuts its own
+    // round trip from M and astar's free-removal rule never fires on it
+    // (docs/reduction.md, "Two exits").
     const double per = 2 * (Hh_ - CHICANE_GAP) - 1000;
-    const int nch = E_ == 3 ? CHICANES : static_cast<int>(std::ceil(4 * Ytop_ / per)) + 1;
+    const double local = 1.2 * Ytop_ + Hh_ + 70.0 * r_.n + 2000;
+    // Three exits: the widened side columns lengthen the way round outside
+    // by local_trip_ / 2; the chicanes make up for it twice over.
+    const int nch = E_ == 3 ? CHICANES + static_cast<int>(std::ceil(local_trip_ / per))
+                            : static_cast<int>(std::ceil((4 * Ytop_ + 1.5 * local) / per)) + 1;
     for (int c = 1; c <= nch; ++c) {
       const double u = w1_ + w2 * c / (nch + 1.0);
       obstacles_.push_back(R(s, u, u + 100, 1, Hh_ - CHICANE_GAP));
@@ -671,7 +699,7 @@ json Layout::meta(double S, const SceneBuild& out, const json& ometa) const {
                         {"gap", GAP * S},
                         {"hall_height", Hh_ * S},
                         {"door_width", DOOR * S},
-                        {"side_column_width", LCOL * S},
+                        {"side_column_width", (E_ == 3 ? -xW_ - ud_ - DOOR : LCOL) * S},
                         {"exit_width_middle", 2 * (nu(6) + TAB_L) * S},
                         {"exit_width_side", (Hh_ - 20) * S},
                         {"rows", rows_},
@@ -699,6 +727,7 @@ json Layout::build(double scale, SceneBuild& out) {
   cap_piece();
   variable_gadgets();
   clause_gadgets();
+  if (E_ == 3) widen_side_columns();
   walls();
   if (E_ == 2) fold(r.n, prow_of_);
 

@@ -238,6 +238,12 @@ void Search::expand(const Entry& top) {
   // instances, where the exit-visiting bound is already the stronger), it
   // is switched off. Dropping a view only lowers h: still admissible.
   if (potentials_ && budget_.expanded() == 4096 && frame_.last_view_won * 100 < frame_.bounded) potentials_ = false;
+  // The same for the landmarks: with acyclic requirements their value is 0
+  // everywhere (every object's cheapest option in V can wait for its own
+  // requirements' cheapest), so after 4096 expansions where under 1% of the
+  // sets had a non-zero part, they are no longer computed.
+  if (budget_.expanded() == 4096 && bounds_.landmarks_possible() && frame_.landmark_frames * 100 < 4096)
+    bounds_.drop_landmarks();
   for (const auto& m : moves_) relax(top, m, depth);
 }
 
@@ -255,7 +261,7 @@ void Search::relax(const Entry& top, const Move& m, int depth) {
   next_ = cur_;
   next_.add(m.object);
   const int e2 = m.leave;
-  const double f2 = g2 + bounds_.successor(frame_, m.object, e2);
+  const double f2 = g2 + bounds_.successor(frame_, m.object, e2, m.enter);
   if (f2 >= ub_) return;
   const std::int64_t found = nodes_.find(next_);
   std::uint32_t id;
@@ -350,6 +356,18 @@ class SubProblem final : public Problem {
       }
   }
   const std::vector<OptionBound>& bounds(int k) const override { return base_.bounds(objs_[k]); }
+  // Requirements outside the component are dropped (a subset stays sound).
+  std::vector<RequirementBound> requirement_bounds(int k) const override {
+    std::vector<RequirementBound> out = base_.requirement_bounds(objs_[k]);
+    for (auto& rb : out) {
+      std::vector<int> mine;
+      for (int r : rb.requires_)
+        if (r >= 0 && r < static_cast<int>(local_.size()) && local_[r] >= 0) mine.push_back(local_[r]);
+      std::sort(mine.begin(), mine.end());
+      rb.requires_ = std::move(mine);
+    }
+    return out;
+  }
   std::vector<std::vector<int>> interactions() const override { return {}; }  // unused here
   std::string object_name(int k) const override { return base_.object_name(objs_[k]); }
   std::string exit_name(int e) const override { return base_.exit_name(e); }

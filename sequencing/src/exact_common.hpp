@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace crp::exact {
@@ -88,8 +89,54 @@ class SetTable {
 // once; successor() then bounds S + {k} in O(2^|E|) from that frame, using
 // S's walk graphs (they include k's jumps, so the walks can only be shorter:
 // still admissible) and S's sums minus k's terms.
+//  - landmarks (level 3): level 2, plus on the plain view the requirement
+//    landmarks of V (class Landmarks below), also with a single exit.
 inline constexpr int kMaxBoundExits = 5;
-inline constexpr int kBoundSimple = 0, kBoundExits = 1, kBoundPotentials = 2;
+inline constexpr int kBoundSimple = 0, kBoundExits = 1, kBoundPotentials = 2, kBoundLandmarks = 3;
+
+// ------------------------------------------------------------ Landmarks ---
+// LM-cut on the delete-free task of one exit set V (landmarks.cpp, docs/
+// solvers.md "Requirement landmarks"): facts "k removed" for the remaining
+// objects, one action per requirement bound of k entering inside V, with its
+// remaining requirements as preconditions and cost c - m_k(V) (a loop) or 0
+// (a jump, whose excess the walk already spends). The value is added to the
+// exit-visiting bound of V; kInf means no plan visits exactly V.
+class Landmarks {
+ public:
+  static constexpr int kMaxCuts = 4096;
+  Landmarks() = default;
+  explicit Landmarks(const Problem& p);
+  // false when no requirement bound names a requirement (the value is 0).
+  bool active() const { return any_requirement_; }
+  // rem: the remaining objects; mk[i]: rem[i]'s cheapest bound entering V.
+  // drop[i] gets the weight of the cuts holding an action of rem[i]: with
+  // rem[i] removed next, bound - drop[i] is still admissible. On kInf,
+  // drop[i] is kInf for the objects the task cannot remove and 0 for the
+  // rest (removing one of the rest keeps the task unsolvable).
+  double bound(const int* rem, int nrem, int v, const double* mk, double* drop) const;
+
+ private:
+  struct Act {
+    int enter, leave;
+    double cost;
+    int req_begin, req_end;  // into reqs_
+  };
+  void build_task(const int* rem, int nrem, int v, const double* mk) const;
+  double hmax(int nrem) const;
+  double one_cut(int nrem, double* drop) const;
+
+  int n_ = 0;
+  bool any_requirement_ = false;
+  std::vector<std::vector<Act>> acts_;
+  std::vector<int> reqs_;
+  // Scratch of one call (the model serves one search at a time).
+  mutable std::vector<int> local_, eff_, pre_begin_, pre_, pre_of_begin_, pre_of_, ach_begin_, ach_, fill_, fill2_;
+  mutable std::vector<double> cost_, h_;
+  mutable std::vector<char> done_, zone_;
+  mutable std::vector<int> unsat_, pcf_, stack_, cut_, seen_;
+  mutable std::vector<std::pair<double, int>> heap_;
+  mutable int goal_fact_ = -1, cut_id_ = 0;
+};
 
 struct BoundFrame {
   static constexpr int kViews = 2;
@@ -101,12 +148,22 @@ struct BoundFrame {
   double sum[kViews][kSubsets] = {};                // sum over objects not in S of finite m~_k(V)
   int blocked[kViews][kSubsets] = {};               // objects not in S with no bound entering V
   double walk[kViews][kSubsets][kMaxBoundExits] = {};  // W~_V(x) + tail - pi_end; kInf if x not in V
+  // Level 3, plain view: the landmark value of V (kInf: no plan visits
+  // exactly V) and, per object k, the weight lost when k goes next.
+  bool landmarks = false;
+  std::uint64_t landmark_frames = 0;  // prepared frames where some V's landmark part was not 0
+  double lm[kSubsets] = {};
+  std::vector<double> lm_drop;  // [v * n + k]; sized once per frame
 };
 
 class BoundModel {
  public:
   // `ascent`: supergradient steps on the potentials per prepared set.
   BoundModel(const Problem& p, int level, int ascent = 24);
+  // Level 3 only: stop computing the landmarks (dropping a term of a sum of
+  // admissible parts keeps the bound admissible).
+  void drop_landmarks() { use_landmarks_ = false; }
+  bool landmarks_possible() const { return use_landmarks_; }
   // The bound of (removed, exit), from scratch.
   double lower_bound(const ObjectSet& removed, int exit) const;
   // The work for set `removed` (the robot at `exit` picks the potentials);
@@ -114,9 +171,10 @@ class BoundModel {
   void prepare(const ObjectSet& removed, int exit, BoundFrame& f, bool potentials = true) const;
   // The bound of the frame's own set with the robot at `exit`.
   double evaluate(const BoundFrame& f, int exit) const;
-  // The bound of the frame's set plus `object` with the robot at `exit`.
-  // Counts in f how often the reduced view decided the value.
-  double successor(BoundFrame& f, int object, int exit) const;
+  // The bound of the frame's set plus `object`, removed by a move entering
+  // at `enter`, with the robot at `exit`. Counts in f how often the reduced
+  // view decided the value.
+  double successor(BoundFrame& f, int object, int exit, int enter) const;
   double simple(const ObjectSet& removed) const { return kit::remaining_bound(cheap_, removed); }
   // Free-removal threshold of object k: min over its bounds o of
   // c(o) - travel*(a_o, b_o) (docs/solvers.md "Free-removal rule").
@@ -130,6 +188,7 @@ class BoundModel {
   double flow_dual(const int* rem, int nrem, int exit, const double* pi, double* grad) const;
   double reduced_min_in(int k, const double* pi, int v) const;
   void fill_view(const int* rem, int nrem, int view, BoundFrame& f) const;
+  void fill_landmarks(const int* rem, int nrem, BoundFrame& f) const;
 
   int n_ = 0, e_ = 1, level_ = 0, ascent_ = 24;
   double scale_ = 0.0;  // the largest travel*: the ascent's step unit
@@ -138,6 +197,9 @@ class BoundModel {
   std::vector<std::vector<OptionBound>> opts_;  // per object: its bounds
   std::vector<double> pi_root_;
   std::vector<double> free_thr_;
+  Landmarks lm_;
+  bool use_landmarks_ = false;
+  mutable std::vector<double> lm_mk_, lm_drop_;  // scratch of fill_landmarks
 };
 
 // Is object k's move `m`, at exit `exit`, a free removal?

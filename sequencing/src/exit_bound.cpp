@@ -55,9 +55,14 @@ BoundModel::BoundModel(const Problem& p, int level, int ascent)
     for (const auto& b : opts_[k]) free_thr_[k] = std::min(free_thr_[k], b.cost - t_[b.enter][b.leave]);
     if (opts_[k].empty()) free_thr_[k] = -kInf;
   }
-  level_ = (level >= kBoundExits && e_ >= 2 && e_ <= kMaxBoundExits) ? level : kBoundSimple;
+  level_ = (level >= kBoundExits && e_ >= 2 && e_ <= kMaxBoundExits) ? std::min(level, kBoundLandmarks) : kBoundSimple;
+  if (level >= kBoundLandmarks && e_ >= 1 && e_ <= kMaxBoundExits) {
+    lm_ = Landmarks(p);
+    use_landmarks_ = lm_.active();
+    if (use_landmarks_) level_ = kBoundLandmarks;  // with one exit too: V = {that exit}
+  }
   pi_root_.assign(e_, 0.0);
-  if (level_ >= kBoundPotentials) {
+  if (level_ >= kBoundPotentials && e_ >= 2) {
     const Remaining all(ObjectSet(n_), n_);
     ascend(all.data(), all.count(), p.start(), pi_root_.data(), kRootIterations, kRootStep);
   }
@@ -190,15 +195,44 @@ void BoundModel::fill_view(const int* rem, int nrem, int view, BoundFrame& f) co
   }
 }
 
+// The landmark values of every exit set V on the plain view (see
+// Landmarks); a V that some object cannot enter is left to `blocked`.
+void BoundModel::fill_landmarks(const int* rem, int nrem, BoundFrame& f) const {
+  const int subsets = 1 << e_;
+  f.lm_drop.resize(static_cast<std::size_t>(subsets) * n_);
+  const double zero[kMaxBoundExits] = {};
+  std::vector<double>& mk = lm_mk_;
+  std::vector<double>& drop = lm_drop_;
+  mk.resize(nrem);
+  drop.resize(nrem);
+  bool any = false;
+  for (int v = 1; v < subsets; ++v) {
+    double* out = f.lm_drop.data() + static_cast<std::size_t>(v) * n_;
+    f.lm[v] = 0.0;
+    for (int i = 0; i < nrem; ++i) out[rem[i]] = 0.0;
+    if (f.blocked[0][v] > 0) continue;
+    for (int i = 0; i < nrem; ++i) mk[i] = reduced_min_in(rem[i], zero, v);
+    f.lm[v] = lm_.bound(rem, nrem, v, mk.data(), drop.data());
+    for (int i = 0; i < nrem; ++i) out[rem[i]] = drop[i];
+    any = any || f.lm[v] > 0.0;
+  }
+  if (any) ++f.landmark_frames;
+}
+
 void BoundModel::prepare(const ObjectSet& removed, int exit, BoundFrame& f, bool potentials) const {
   f.simple = simple(removed);
   f.views = 0;
+  f.landmarks = false;
   if (level_ < kBoundExits) return;
   const Remaining rem(removed, n_);
   for (int x = 0; x < e_; ++x) f.pi[0][x] = 0.0;
   fill_view(rem.data(), rem.count(), 0, f);
   f.views = 1;
-  if (level_ < kBoundPotentials || !potentials) return;
+  if (level_ >= kBoundLandmarks && use_landmarks_) {
+    fill_landmarks(rem.data(), rem.count(), f);
+    f.landmarks = true;
+  }
+  if (level_ < kBoundPotentials || !potentials || e_ < 2) return;
   std::copy(pi_root_.begin(), pi_root_.end(), f.pi[1]);
   ascend(rem.data(), rem.count(), exit, f.pi[1], ascent_, kStateStep);
   fill_view(rem.data(), rem.count(), 1, f);
@@ -209,14 +243,17 @@ double BoundModel::evaluate(const BoundFrame& f, int exit) const {
   double h = f.simple;
   for (int w = 0; w < f.views; ++w) {
     double m = kInf;
-    for (int v = 0; v < (1 << e_); ++v)
-      if (in(v, exit) && f.blocked[w][v] == 0) m = std::min(m, f.walk[w][v][exit] + f.sum[w][v]);
+    for (int v = 0; v < (1 << e_); ++v) {
+      if (!in(v, exit) || f.blocked[w][v] != 0) continue;
+      const double lm = (w == 0 && f.landmarks) ? f.lm[v] : 0.0;
+      if (lm < kInf) m = std::min(m, f.walk[w][v][exit] + f.sum[w][v] + lm);
+    }
     h = std::max(h, m);
   }
   return h;
 }
 
-double BoundModel::successor(BoundFrame& f, int object, int exit) const {
+double BoundModel::successor(BoundFrame& f, int object, int exit, int enter) const {
   double h = f.simple - cheap_.min_cost[object];
   double before_last = h;
   for (int w = 0; w < f.views; ++w) {
@@ -227,7 +264,17 @@ double BoundModel::successor(BoundFrame& f, int object, int exit) const {
       const double mk = reduced_min_in(object, f.pi[w], v);
       const int blocked = f.blocked[w][v] - (mk == kInf ? 1 : 0);
       if (blocked > 0) continue;  // a remaining object cannot enter V: no route of V
-      m = std::min(m, f.walk[w][v][exit] + f.sum[w][v] - (mk == kInf ? 0.0 : mk));
+      double lm = 0.0;
+      if (w == 0 && f.landmarks) {
+        const double d = f.lm_drop[static_cast<std::size_t>(v) * n_ + object];
+        // An unsolvable task stays unsolvable unless `object` was the reason.
+        // S's landmarks without an action of `object` hold for S + object
+        // only if its move was an action of V's task: it entered inside V.
+        if (f.lm[v] == kInf) lm = d == kInf ? 0.0 : kInf;
+        else lm = in(v, enter) ? f.lm[v] - d : 0.0;
+        if (lm == kInf) continue;
+      }
+      m = std::min(m, f.walk[w][v][exit] + f.sum[w][v] - (mk == kInf ? 0.0 : mk) + lm);
     }
     h = std::max(h, m);
   }

@@ -59,6 +59,24 @@ void AbstractProblem::available(const ObjectSet& removed, std::vector<Move>& out
 
 const std::vector<OptionBound>& AbstractProblem::bounds(int object) const { return bounds_[object]; }
 
+std::vector<RequirementBound> Problem::requirement_bounds(int object) const {
+  std::vector<RequirementBound> out;
+  for (const auto& b : bounds(object)) out.push_back(RequirementBound{b.enter, b.leave, b.cost, {}});
+  return out;
+}
+
+// An abstract option's requirements are exact.
+std::vector<RequirementBound> AbstractProblem::requirement_bounds(int object) const {
+  std::vector<RequirementBound> out;
+  for (const auto& o : inst_->objects[object].options) {
+    std::vector<int> req = o.requires_;
+    std::sort(req.begin(), req.end());
+    req.erase(std::unique(req.begin(), req.end()), req.end());
+    out.push_back(RequirementBound{o.enter, o.leave, o.cost, std::move(req)});
+  }
+  return out;
+}
+
 std::vector<std::vector<int>> AbstractProblem::interactions() const {
   const int n = num_objects();
   std::vector<std::vector<int>> adj(n);

@@ -49,6 +49,19 @@ class RegionView final : public Problem {
         out.push_back({local_[m.object], m.option, mapped(m.enter), mapped(m.leave), m.cost});
   }
   const std::vector<OptionBound>& bounds(int object) const override { return bounds_[object]; }
+  // Requirements on objects of `base` (gone) or outside the view are dropped.
+  std::vector<RequirementBound> requirement_bounds(int object) const override {
+    std::vector<RequirementBound> out;
+    for (const RequirementBound& rb : p_.requirement_bounds(objs_[object])) {
+      if (!keeps(rb.enter, rb.leave)) continue;
+      RequirementBound m{mapped(rb.enter), mapped(rb.leave), rb.cost, {}};
+      for (int r : rb.requires_)
+        if (local_[r] >= 0) m.requires_.push_back(local_[r]);
+      std::sort(m.requires_.begin(), m.requires_.end());
+      out.push_back(std::move(m));
+    }
+    return out;
+  }
   std::vector<std::vector<int>> interactions() const override {
     std::vector<std::vector<int>> all = p_.interactions(), out(objs_.size());
     for (int i = 0; i < num_objects(); ++i)

@@ -162,9 +162,12 @@ TEST_CASE("independent clusters: interactions() finds the rows and astar's decom
   CHECK(components_of(p).size() == 1);
 
   const auto dp = run(p, "dp");
-  const auto as = run(cp, "astar");
-  const auto flat = run(cp, "astar:clustering=0");
-  const auto bare = run(p, "astar");
+  // Level 2: the requirement landmarks (level 3, the default) pay for every
+  // row's wait at the root and close the search with no expansion (checked
+  // at the end), which would hide what clustering saves.
+  const auto as = run(cp, "astar:bound=2");
+  const auto flat = run(cp, "astar:bound=2,clustering=0");
+  const auto bare = run(p, "astar:bound=2");
   REQUIRE(bare.status == crp::Status::optimal);
   CHECK(bare.cost == Approx(dp.cost).epsilon(1e-9));
   CHECK(bare.expanded > as.expanded);  // no groups: the probe, then the flat search
@@ -179,6 +182,10 @@ TEST_CASE("independent clusters: interactions() finds the rows and astar's decom
   CHECK(as.expanded < flat.expanded);
   // Far below the whole-scene search: at most the groups' 2^4 + 2^3 + 2^3 sets.
   CHECK(as.expanded <= 16 + 8 + 8);
+  const auto lm = run(p, "astar");
+  REQUIRE(lm.status == crp::Status::optimal);
+  CHECK(lm.cost == Approx(dp.cost).epsilon(1e-9));
+  CHECK(lm.expanded < flat.expanded);
 }
 
 TEST_CASE("the check caps: a group over max_group, or the state budget, gives one group of all", "[clusters]") {

@@ -4,7 +4,8 @@
 // parent's frame, is never above the exact cost to go, which the test
 // computes itself by memoised recursion over (removed set, exit) from the
 // Instance data alone. The potentials stay feasible, and the potential bound
-// is strictly tighter on the instances it was built for.
+// and the requirement landmarks are strictly tighter on the instances they
+// were built for.
 #include "../../sequencing/src/exact_common.hpp"  // white-box: BoundModel
 
 #include <crp/model.hpp>
@@ -61,9 +62,10 @@ crp::ObjectSet set_of(unsigned mask, int n) {
 crp::Instance instance(std::uint64_t seed) {
   crp::RandomSpec s;
   s.objects = 2 + static_cast<int>(seed % 6);
-  s.exits = 2 + static_cast<int>(seed % 4);          // 2..5 exits
+  s.exits = 1 + static_cast<int>(seed % 5);          // 1..5 exits
   s.same_exit_prob = (seed % 3 == 0) ? 0.6 : 0.0;    // mostly robot-moving options
   s.req_prob = 0.3;
+  s.allow_cycles = seed % 2 == 0;  // cycles are where the landmarks pay
   s.seed = seed;
   return crp::random_instance(s);
 }
@@ -72,16 +74,18 @@ crp::Instance instance(std::uint64_t seed) {
 
 TEST_CASE("every bound level, from scratch and from the parent's frame, is below the exact cost to go") {
   long long states = 0, successors = 0;
-  int tighter = 0;
-  for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+  int tighter = 0, tighter_lm = 0;
+  for (std::uint64_t seed = 1; seed <= 180; ++seed) {
     const crp::Instance in = instance(seed);
     const crp::AbstractProblem p(in);
     CostToGo opt(in);
     const int n = p.num_objects(), E = p.num_exits();
     const crp::exact::BoundModel b0(p, crp::exact::kBoundSimple), b1(p, crp::exact::kBoundExits),
-        b2(p, crp::exact::kBoundPotentials);
-    if (b2.lower_bound(crp::ObjectSet(n), p.start()) > b1.lower_bound(crp::ObjectSet(n), p.start()) + 1e-9)
-      ++tighter;
+        b2(p, crp::exact::kBoundPotentials), b3(p, crp::exact::kBoundLandmarks);
+    const crp::ObjectSet none(n);
+    if (b2.lower_bound(none, p.start()) > b1.lower_bound(none, p.start()) + 1e-9) ++tighter;
+    if (b3.lower_bound(none, p.start()) > b2.lower_bound(none, p.start()) + 1e-9) ++tighter_lm;
+    CHECK(b3.lower_bound(none, p.start()) >= b2.lower_bound(none, p.start()) - 1e-9);
     std::vector<crp::Move> moves;
     for (unsigned mask = 0; mask < (1u << n); ++mask) {
       const crp::ObjectSet s = set_of(mask, n);
@@ -89,7 +93,7 @@ TEST_CASE("every bound level, from scratch and from the parent's frame, is below
         const double v = opt(mask, e);
         if (v == kInfD) continue;
         ++states;
-        for (const auto* b : {&b0, &b1, &b2}) {
+        for (const auto* b : {&b0, &b1, &b2, &b3}) {
           INFO("seed=" << seed << " mask=" << mask << " exit=" << e << " opt=" << v);
           CHECK(b->lower_bound(s, e) <= v + 1e-9);
           crp::exact::BoundFrame f;
@@ -102,7 +106,7 @@ TEST_CASE("every bound level, from scratch and from the parent's frame, is below
             if (vc == kInfD) continue;
             ++successors;
             INFO("successor " << m.object << " at " << m.leave << " opt=" << vc);
-            CHECK(b->successor(f, m.object, m.leave) <= vc + 1e-9);
+            CHECK(b->successor(f, m.object, m.leave, m.enter) <= vc + 1e-9);
           }
         }
       }
@@ -110,7 +114,8 @@ TEST_CASE("every bound level, from scratch and from the parent's frame, is below
   }
   CHECK(states > 5000);
   CHECK(successors > 10000);
-  CHECK(tighter >= 20);  // the potentials pay for routes that come back
+  CHECK(tighter >= 20);     // the potentials pay for routes that come back
+  CHECK(tighter_lm >= 20);  // the landmarks pay for requirements
 }
 
 TEST_CASE("the root potentials are feasible: pi_x - pi_y <= travel*(x, y)") {
@@ -152,4 +157,60 @@ TEST_CASE("a route forced back again and again: the potential bound is exact, th
   CHECK(crp::exact::BoundModel(p, crp::exact::kBoundExits).lower_bound(none, 0) == Approx(4.0));
   CHECK(crp::exact::BoundModel(p, crp::exact::kBoundPotentials).lower_bound(none, 0) == Approx(19.0));
   CHECK(CostToGo(in)(0u, 0) == Approx(19.0));
+}
+
+namespace {
+
+crp::Object object(const std::string& name, std::vector<crp::Option> opts) {
+  crp::Object o;
+  o.name = name;
+  o.options = std::move(opts);
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("a requirement cycle: the landmarks pay for breaking it, the other levels do not") {
+  // One exit. G's cheap option needs L gone, L's cheap option needs G gone;
+  // each costs 10 alone. OPT = 10 + 1: one of them is removed the dear way.
+  crp::Instance in;
+  in.name = "cycle";
+  in.exits = {"M"};
+  in.exit_travel = {{0}};
+  in.objects.push_back(object("G", {crp::Option{0, 0, 10.0, {}}, crp::Option{0, 0, 1.0, {1}}}));
+  in.objects.push_back(object("L", {crp::Option{0, 0, 1.0, {0}}, crp::Option{0, 0, 10.0, {}}}));
+  const crp::AbstractProblem p(in);
+  const crp::ObjectSet none(2);
+  CHECK(crp::exact::BoundModel(p, crp::exact::kBoundPotentials).lower_bound(none, 0) == Approx(2.0));
+  CHECK(crp::exact::BoundModel(p, crp::exact::kBoundLandmarks).lower_bound(none, 0) == Approx(11.0));
+  CHECK(CostToGo(in)(0u, 0) == Approx(11.0));
+  // From the frame: with G gone next, the cycle is broken (L costs 1).
+  const crp::exact::BoundModel b(p, crp::exact::kBoundLandmarks);
+  crp::exact::BoundFrame f;
+  b.prepare(none, 0, f);
+  CHECK(b.successor(f, 0, 0, 0) == Approx(1.0));
+}
+
+TEST_CASE("Lemma 1 in miniature: the inner handle needs every purple, a purple needs a literal object") {
+  // Exits M (start) and S, travel 50. cap: inner (M, 0, needs P1 P2) or
+  // outer (S, 100). P_i: (M, 0, needs G_i). G_i: far end (M, 4) or cheap
+  // (M, 0, needs lime_i). lime_i: inner (M, 0, needs G_i) or outer (S, 0,
+  // needs cap). So before the cap each G_i pays 4: OPT = 8 (never visit S).
+  crp::Instance in;
+  in.name = "lemma1-mini";
+  in.exits = {"M", "S"};
+  in.exit_travel = {{0, 50}, {50, 0}};
+  // 0 cap, 1 P1, 2 P2, 3 G1, 4 G2, 5 lime1, 6 lime2
+  in.objects.push_back(object("cap", {crp::Option{0, 0, 0.0, {1, 2}}, crp::Option{1, 1, 100.0, {}}}));
+  in.objects.push_back(object("P1", {crp::Option{0, 0, 0.0, {3}}}));
+  in.objects.push_back(object("P2", {crp::Option{0, 0, 0.0, {4}}}));
+  in.objects.push_back(object("G1", {crp::Option{0, 0, 4.0, {}}, crp::Option{0, 0, 0.0, {5}}}));
+  in.objects.push_back(object("G2", {crp::Option{0, 0, 4.0, {}}, crp::Option{0, 0, 0.0, {6}}}));
+  in.objects.push_back(object("lime1", {crp::Option{0, 0, 0.0, {3}}, crp::Option{1, 1, 0.0, {0}}}));
+  in.objects.push_back(object("lime2", {crp::Option{0, 0, 0.0, {4}}, crp::Option{1, 1, 0.0, {0}}}));
+  const crp::AbstractProblem p(in);
+  const crp::ObjectSet none(7);
+  CHECK(crp::exact::BoundModel(p, crp::exact::kBoundPotentials).lower_bound(none, 0) == Approx(0.0));
+  CHECK(crp::exact::BoundModel(p, crp::exact::kBoundLandmarks).lower_bound(none, 0) == Approx(8.0));
+  CHECK(CostToGo(in)(0u, 0) == Approx(8.0));
 }

@@ -52,8 +52,10 @@ TEST_CASE("astar's cluster decomposition matches a whole-instance dp solve") {
     const crp::AbstractProblem p(in);
     REQUIRE(p.interactions().size() == 18);
     const auto dp = run(p, "dp");
-    const auto split = run(p, "astar");
-    const auto whole = run(p, "astar:clustering=0");
+    // Level 2: the landmarks (level 3) pay for every pile's cycle at the root
+    // and close the search with no expansion at all (checked last).
+    const auto split = run(p, "astar:bound=2");
+    const auto whole = run(p, "astar:bound=2,clustering=0");
     REQUIRE(dp.status == crp::Status::optimal);
     REQUIRE(split.status == crp::Status::optimal);
     REQUIRE(whole.status == crp::Status::optimal);
@@ -67,6 +69,10 @@ TEST_CASE("astar's cluster decomposition matches a whole-instance dp solve") {
     CHECK(dp.stored == 262144);
     CHECK(split.stored <= 8);  // one pile: 2^3 sets at one exit
     CHECK(split.expanded < whole.expanded);
+    const auto lm = run(p, "astar:clustering=0");
+    REQUIRE(lm.status == crp::Status::optimal);
+    CHECK(lm.cost == Approx(dp.cost).epsilon(1e-12));
+    CHECK(lm.expanded < whole.expanded);
   }
 }
 

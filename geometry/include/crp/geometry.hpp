@@ -186,6 +186,7 @@ class SceneProblem final : public Problem {
   void available(const ObjectSet& removed, std::vector<Move>& out) const override;
   // Thread-safe (computed once, then immutable).
   const std::vector<OptionBound>& bounds(int object) const override;
+  std::vector<RequirementBound> requirement_bounds(int object) const override;
   // Every object with every other: the oracle does no interaction analysis
   // itself. Wrap it in ClusteredProblem for proved independent groups.
   // Thread-safe (a pure function of the object count).
@@ -258,6 +259,7 @@ class ClusteredProblem final : public Problem {
   double travel(int from, int to) const override;
   void available(const ObjectSet& removed, std::vector<Move>& out) const override;
   const std::vector<OptionBound>& bounds(int object) const override;
+  std::vector<RequirementBound> requirement_bounds(int object) const override;
   std::vector<std::vector<int>> interactions() const override;
   std::string object_name(int k) const override;
   std::string exit_name(int e) const override;

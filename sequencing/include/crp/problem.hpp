@@ -34,6 +34,19 @@ struct OptionBound {
   double cost = 0.0;
 };
 
+// A lower bound that also names what must be gone first: every removal of
+// the object that it covers enters at `enter`, leaves at `leave`, costs at
+// least `cost` and needs every object of `requires_` removed before it (a
+// subset of what the removal really needs; sorted, without the object).
+// Every removal of the object is covered by at least one of its entries.
+// The exact solvers' requirement landmarks (docs/solvers.md) rest on this.
+struct RequirementBound {
+  int enter = 0;
+  int leave = 0;
+  double cost = 0.0;
+  std::vector<int> requires_;
+};
+
 class Problem {
  public:
   virtual ~Problem() = default;
@@ -49,6 +62,9 @@ class Problem {
   // Lower bounds per object, valid whatever is removed (non-empty iff the
   // object could ever be removed).
   virtual const std::vector<OptionBound>& bounds(int object) const = 0;
+  // The same lower bounds with their requirements (see RequirementBound).
+  // The default lists bounds() with no requirements, which is always sound.
+  virtual std::vector<RequirementBound> requirement_bounds(int object) const;
   // Objects k and j "interact" when the availability or cost of one can
   // depend on whether the other is gone. Returns, for each object, the
   // objects it interacts with (symmetric closure is taken by the solvers).
@@ -72,6 +88,7 @@ class AbstractProblem final : public Problem {
   double travel(int from, int to) const override;
   void available(const ObjectSet& removed, std::vector<Move>& out) const override;
   const std::vector<OptionBound>& bounds(int object) const override;
+  std::vector<RequirementBound> requirement_bounds(int object) const override;
   std::vector<std::vector<int>> interactions() const override;
   std::string object_name(int k) const override;
   std::string exit_name(int e) const override;
