@@ -172,6 +172,9 @@ class Layout {
   std::pair<double, double> island_y_{0, 0};
   void fold(int n, const std::vector<int>& prow_of);
   void fold_walls();
+  // Two exits: an upper bound on a local half trip from M (from M's column
+  // round the bend into the hall's middle zone).
+  double fold_local_half_trip() const { return 1.2 * Ytop_ + Hh_ + 70.0 * r_.n + 2000; }
   void widen_side_columns();
   std::vector<Tab> tabs_;
 
@@ -317,6 +320,10 @@ void Layout::fold_walls() {
                                      {Xw0_, Hh_, Xw0_ + WALL, 2 * yp_ - Hh_}},
                                     "the bent wall"));
   // Wide side columns, so that legs from S and M are straight or nearly.
+  // (Not wider: making every round trip from S dearer than every local trip
+  // from M, as widen_side_columns does with three exits, made Fig. 4 need
+  // 102 224 expansions instead of 36 550: the connections' outer ends at S
+  // then stop being free removals instead; docs/reduction.md.)
   xW2_ = -(ud_ + DOOR + yp_ / 2);
   xR2_ = Xw0_ + WALL + yp_ / 2;
 }
@@ -515,7 +522,7 @@ void Layout::walls() {
     // round trip from M and astar's free-removal rule never fires on it
     // (docs/reduction.md, "Two exits").
     const double per = 2 * (Hh_ - CHICANE_GAP) - 1000;
-    const double local = 1.2 * Ytop_ + Hh_ + 70.0 * r_.n + 2000;
+    const double local = fold_local_half_trip();
     // Three exits: the widened side columns lengthen the way round outside
     // by local_trip_ / 2; the chicanes make up for it twice over.
     const int nch = E_ == 3 ? CHICANES + static_cast<int>(std::ceil(local_trip_ / per))

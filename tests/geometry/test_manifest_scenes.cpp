@@ -49,6 +49,13 @@ TEST_CASE("manifest: shipped scenes have their expected answers", "[scene][manif
       }
       dp_checked += name == "dp";
     }
+    if (e.contains("sat") && e.contains("optimum")) {
+      // A gadget scene (docs/reduction.md): its claim, on the shipped answer.
+      const json meta = load(dir + file).at("meta");
+      const double opt = e.at("optimum").get<double>(), T = meta.at("threshold").get<double>();
+      if (e.at("sat").get<bool>()) CHECK(opt <= T);
+      else CHECK(opt >= T + meta.at("unsat_gap").get<double>());
+    }
     if (e.contains("greedy_cost")) {
       const Result g = solve(p, parse_solver_spec("greedy"), RunOptions{});
       CHECK(g.cost == Approx(e.at("greedy_cost").get<double>()).epsilon(1e-9));

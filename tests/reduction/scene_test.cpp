@@ -9,7 +9,10 @@
 #include <crp/mpsat.hpp>
 #include <crp/reduction.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
 #include <string>
@@ -145,4 +148,25 @@ TEST_CASE("scene: two exits fold the right half over the left; one exit S", "[re
   CHECK(sb.bound == Approx(12 * sb.w1 + 2 * sb.w2));  // (2n + 2) w1 + 2 w2, n = 5
   CHECK(sb.threshold > sb.bound);
   CHECK(sb.unsat_gap > 0);
+}
+
+TEST_CASE("scene: the shipped gadget scenes are what crp reduce --scene produces today", "[reduction][scene]") {
+  const std::string dir = std::string(CRP_SOURCE_DIR) + "/instances/data/";
+  struct Case {
+    std::string file;
+    int exits;
+  };
+  for (const Case& c : {Case{"scene-gadget-unsat_units.json", 3}, Case{"scene-gadget-xor2-2exits.json", 2}}) {
+    INFO(c.file);
+    std::ifstream in(dir + c.file);
+    REQUIRE(in);
+    const nlohmann::json shipped = nlohmann::json::parse(in);
+    red::Params p;
+    p.exits = c.exits;
+    const auto f = crp::mpsat::parse(shipped.at("meta").at("formula").get<std::string>(), "shipped");
+    nlohmann::json fresh = red::build_scene(red::reduce(f, p)).scene, old = shipped;
+    fresh.erase("name");  // the command names the scene after its input file
+    old.erase("name");
+    CHECK(fresh == old);
+  }
 }

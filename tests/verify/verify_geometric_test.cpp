@@ -7,6 +7,7 @@
 // counted budget. Counted budgets only, no wall-clock thresholds.
 #include <catch2/catch.hpp>
 
+#include <crp/geometry.hpp>
 #include <crp/mpsat.hpp>
 #include <crp/reduction.hpp>
 #include <crp/scene_check.hpp>
@@ -14,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <string>
 
 namespace v = crp::verify;
@@ -164,4 +166,39 @@ TEST_CASE("geometric: two exits, RRT* finds no path round the bent wall (a findi
   // The exact replay passed: a sampling planner's failure leaves it unconfirmed, not invalid.
   CHECK(rep.verdict == crp::scene_check::Verdict::unconfirmed);
   CHECK(rep.message.find("RRT* found no path") != std::string::npos);
+}
+
+TEST_CASE("gadget scenes: a local piece's cheapest way is its own round trip from M", "[verify][geometric]") {
+  // docs/reduction.md ("Side columns", "the free-removal rule had stopped
+  // firing"): for a piece whose round trip from M is local (below w1), no
+  // jump through the hall may be cheaper once the travel outside is paid,
+  // and with three exits no round trip from a side exit either. Otherwise
+  // astar's free-removal rule never fires on it and the exact search
+  // branches on every local piece (278 522 expansions instead of 6 974 on
+  // unsat_pairs with two exits).
+  const auto f = crp::mpsat::parse("p cnf 3 6\n1 2 0\n2 3 0\n-1 -2 0\n-2 -3 0\n1 3 0\n-1 -3 0\n", "unsat_pairs");
+  for (int exits : {3, 2}) {
+    INFO("exits=" << exits);
+    red::Params rp;
+    rp.exits = exits;
+    const red::SceneBuild sb = red::build_scene(red::reduce(f, rp));
+    const crp::geo::SceneProblem p(crp::geo::parse_scene(sb.scene));
+    int local = 0;
+    for (int k = 0; k < p.num_objects(); ++k) {
+      double home = crp::kInf, jump = crp::kInf, side = crp::kInf;
+      for (const auto& b : p.bounds(k)) {
+        if (b.enter == 0 && b.leave == 0) home = std::min(home, b.cost);
+        else if (b.enter != b.leave) jump = std::min(jump, b.cost - p.travel(b.enter, b.leave));
+        else side = std::min(side, b.cost);
+      }
+      if (!(home < sb.w1)) continue;
+      ++local;
+      INFO(p.object_name(k) << ": round trip from M " << home << ", best jump " << jump << ", from a side " << side);
+      CHECK(home <= jump);
+      // Three exits: the side columns make every side trip dearer too. Two
+      // exits leave S's column as it is (a measured trade-off, scene.cpp).
+      if (exits == 3) CHECK(home <= side);
+    }
+    CHECK(local >= 15);  // G/O lowest parts, purples, connections' inner ends, grays, the cap
+  }
 }
