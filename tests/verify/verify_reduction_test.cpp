@@ -202,13 +202,13 @@ TEST_CASE("check_formula: a passing formula runs every stage in order") {
 }
 
 TEST_CASE("verify --geometric: unconfirmed scene checks are counted apart and fail no claim", "[verify][geometric]") {
-  // Two exits, a tiny RRT* budget (200 iterations, cap 3200): the legs round
-  // the bent wall stay unfound, the exact replay passes (docs/replay-checker.md).
+  // Two exits, a tiny RRT* budget (1 iteration, cap 16): the legs round the
+  // bent wall stay unfound, the exact replay passes (docs/replay-checker.md).
   crp::verify::GeoOptions o;
   o.params.exits = 2;
   o.forward_max_models = 1;
   o.random_states = 2;
-  o.replay.rrt_iterations = 200;
+  o.replay.rrt_iterations = 1;
   o.limits.max_expansions = 400'000;
   const auto f = crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n", "xor2");
   const crp::verify::GeoRun run = crp::verify::run_geometric({{"xor2", f}}, {2}, o, false, "", nullptr);
@@ -219,4 +219,23 @@ TEST_CASE("verify --geometric: unconfirmed scene checks are counted apart and fa
   const auto rep = nlohmann::json::parse(run.report);
   CHECK(rep["counts"]["unconfirmed"] == run.unconfirmed);
   CHECK(rep["checks"][0]["unconfirmed_message"].get<std::string>().find("RRT*") != std::string::npos);
+}
+
+TEST_CASE("verify --geometric: RRT* sampling within the claim's ellipse confirms the bent legs", "[verify][geometric]") {
+  // docs/replay-checker.md ("Where RRT* samples"): with 200 iterations (cap
+  // 3200) and samples drawn from the whole 5-million-wide room, the legs of
+  // xor2's two-exit Lemma 1 plan round the bent wall were not found; drawn
+  // from the box around each leg's ellipse (length <= claim x (1 + tolerance)),
+  // every leg is found and confirmed.
+  crp::verify::GeoOptions o;
+  o.params.exits = 2;
+  o.forward_max_models = 1;
+  o.random_states = 2;
+  o.replay.rrt_iterations = 200;
+  o.limits.max_expansions = 400'000;
+  const auto f = crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n", "xor2");
+  const crp::verify::GeoRun run = crp::verify::run_geometric({{"xor2", f}}, {2}, o, false, "", nullptr);
+  CHECK(run.pass == 1);
+  CHECK(run.fail == 0);
+  CHECK(run.unconfirmed == 0);
 }

@@ -462,10 +462,14 @@ void replan_step(Replay& rp, StepRow& row, const StepInput& st, const World& w) 
   row.rrt_radius = std::min(r_in, r_out);
   row.radius_reduced = row.rrt_radius < rp.r_rrt * (1 - 1e-12);
   const unsigned it = rp.opt.rrt_iterations, cap = rp.opt.max_iterations();
+  // Only a path within the tolerance of the claim can confirm it, and a
+  // shorter one refutes it: RRT* samples where such paths can lie.
+  const double in_max = polyline_length(st.in) * (1 + rp.opt.tolerance) * (1 + 1e-9);
+  const double out_max = polyline_length(st.out) * (1 + rp.opt.tolerance) * (1 + 1e-9);
   LegResult lin = plan_growing(Budget{it, cap, leg_seed(rp.opt.seed, row.index, 0)},
-                               [&](unsigned n) { return plan_disc(w, a, st.base, r_in, n); });
+                               [&](unsigned n) { return plan_disc(w, a, st.base, r_in, n, in_max); });
   LegResult lout = plan_growing(Budget{it, cap, leg_seed(rp.opt.seed, row.index, 1)},
-                                [&](unsigned n) { return plan_disc(w, st.base, b, r_out, n); });
+                                [&](unsigned n) { return plan_disc(w, st.base, b, r_out, n, out_max); });
   row.rrt_iterations = lin.iterations + lout.iterations;
   row.rrt_leg_in = leg_run(lin);
   row.rrt_leg_out = leg_run(lout);

@@ -343,6 +343,21 @@ ob::RealVectorBounds room_bounds(const World& w) {
   return b;
 }
 
+// The room's bounds, cut down to the box around the ellipse with foci a and
+// b and major axis L (every path from a to b of length <= L lies inside).
+ob::RealVectorBounds leg_bounds(const World& w, P a, P b, double L) {
+  ob::RealVectorBounds room = room_bounds(w);
+  const double d = dist(a, b);
+  if (!std::isfinite(L) || L <= d) return room;
+  const double ha = L / 2, hb = std::sqrt(std::max(0.0, ha * ha - d * d / 4));
+  const double c = d > 0 ? (b.x - a.x) / d : 1.0, s = d > 0 ? (b.y - a.y) / d : 0.0;
+  const double ex = std::sqrt(ha * ha * c * c + hb * hb * s * s), ey = std::sqrt(ha * ha * s * s + hb * hb * c * c);
+  const double cx = (a.x + b.x) / 2, cy = (a.y + b.y) / 2;
+  room.low[0] = std::max(room.low[0], cx - ex), room.high[0] = std::min(room.high[0], cx + ex);
+  room.low[1] = std::max(room.low[1], cy - ey), room.high[1] = std::min(room.high[1], cy + ey);
+  return room;
+}
+
 // One attempt: `iterations` counted iterations on the planner's fresh tree
 // (the growing budget restarts with a new seed, scene_rrt.hpp plan_growing).
 unsigned grow(og::RRTstar& planner, unsigned iterations) {
@@ -391,7 +406,7 @@ std::vector<double> candidate_yaws(const World& w, P p, double L, double W) {
 
 }  // namespace
 
-LegResult plan_disc(const World& w, P from, P to, double r, unsigned iterations) {
+LegResult plan_disc(const World& w, P from, P to, double r, unsigned iterations, double within) {
   LegResult res;
   if (!disc_ok(w, from, r) || !disc_ok(w, to, r)) {
     res.note = "the disc of radius " + std::to_string(r) + " does not fit at the leg's " +
@@ -406,7 +421,7 @@ LegResult plan_disc(const World& w, P from, P to, double r, unsigned iterations)
     return res;
   }
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-  space->setBounds(room_bounds(w));
+  space->setBounds(leg_bounds(w, from, to, within));
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([&w, r](const ob::State* s) { return disc_ok(w, pos_of(s, false), r); });
   si->setMotionValidator(std::make_shared<DiscMotion>(si, w, r));

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -73,7 +74,11 @@ void seed_ompl(std::uint32_t seed);
 // RRT* (path-length objective) for the disc of radius r from `from` to `to`:
 // one fresh tree, `iterations` counted planner iterations, then OMPL's path
 // simplification (each shortcut goes through the exact motion check).
-LegResult plan_disc(const World& w, gm::P from, gm::P to, double r, unsigned iterations);
+// `within` (finite): samples are drawn only in the room's part of the box
+// around the ellipse of points x with |from x| + |x to| <= within, which
+// holds every path no longer than `within` (docs/replay-checker.md).
+LegResult plan_disc(const World& w, gm::P from, gm::P to, double r, unsigned iterations,
+                    double within = std::numeric_limits<double>::infinity());
 // RRT* in SE(2) for the rectangle; cost = planar length of the positions (the
 // turn is free); start and goal orientations free (16 candidates each).
 LegResult plan_rect(const World& w, gm::P from, gm::P to, double length, double width, unsigned iterations);
