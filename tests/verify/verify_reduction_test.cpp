@@ -201,17 +201,27 @@ TEST_CASE("check_formula: a passing formula runs every stage in order") {
   CHECK(c.plans_decoded > 6);
 }
 
-TEST_CASE("verify --geometric: unconfirmed scene checks are counted apart and fail no claim", "[verify][geometric]") {
-  // Two exits, a tiny RRT* budget (1 iteration, cap 16): the legs round the
-  // bent wall stay unfound, the exact replay passes (docs/replay-checker.md).
+namespace {
+
+// xor2's gadget scene with two exits, checked with one model's Lemma 1 plan
+// and RRT* starting from `rrt_iterations` per leg (cap 16 times that).
+crp::verify::GeoRun xor2_two_exits(unsigned rrt_iterations) {
   crp::verify::GeoOptions o;
   o.params.exits = 2;
   o.forward_max_models = 1;
   o.random_states = 2;
-  o.replay.rrt_iterations = 1;
+  o.replay.rrt_iterations = rrt_iterations;
   o.limits.max_expansions = 400'000;
   const auto f = crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n", "xor2");
-  const crp::verify::GeoRun run = crp::verify::run_geometric({{"xor2", f}}, {2}, o, false, "", nullptr);
+  return crp::verify::run_geometric({{"xor2", f}}, {2}, o, false, "", nullptr);
+}
+
+}  // namespace
+
+TEST_CASE("verify --geometric: unconfirmed scene checks are counted apart and fail no claim", "[verify][geometric]") {
+  // Two exits, a tiny RRT* budget (1 iteration, cap 16): the legs round the
+  // bent wall stay unfound, the exact replay passes (docs/replay-checker.md).
+  const crp::verify::GeoRun run = xor2_two_exits(1);
   CHECK(run.pass == 1);
   CHECK(run.fail == 0);
   CHECK(run.unconfirmed > 0);
@@ -227,14 +237,7 @@ TEST_CASE("verify --geometric: RRT* sampling within the claim's ellipse confirms
   // xor2's two-exit Lemma 1 plan round the bent wall were not found; drawn
   // from the box around each leg's ellipse (length <= claim x (1 + tolerance)),
   // every leg is found and confirmed.
-  crp::verify::GeoOptions o;
-  o.params.exits = 2;
-  o.forward_max_models = 1;
-  o.random_states = 2;
-  o.replay.rrt_iterations = 200;
-  o.limits.max_expansions = 400'000;
-  const auto f = crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n", "xor2");
-  const crp::verify::GeoRun run = crp::verify::run_geometric({{"xor2", f}}, {2}, o, false, "", nullptr);
+  const crp::verify::GeoRun run = xor2_two_exits(200);
   CHECK(run.pass == 1);
   CHECK(run.fail == 0);
   CHECK(run.unconfirmed == 0);
