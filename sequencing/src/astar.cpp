@@ -297,6 +297,9 @@ Result Search::finish_stopped(Result r) {
   r.cost = ub_;
   r.lower_bound = std::min(lb, ub_);
   r.status = r.lower_bound >= r.cost ? Status::optimal : Status::feasible;
+  // Completing the best open state can prove the optimum at the limit: then
+  // no limit stopped the answer, and none is reported (docs/solvers.md).
+  if (r.status == Status::optimal) r.stop_reason.clear();
   return r;
 }
 

@@ -61,6 +61,7 @@ TEST_CASE("astar under counted budgets returns a plan with a valid lower bound")
     CHECK(r.cost >= ref.cost * (1 - 1e-12));
     CHECK(crp::plan_cost(p, r.steps) == r.cost);
     if (r.status == crp::Status::feasible) CHECK(r.stop_reason == "expansion-limit");
+    if (r.status == crp::Status::optimal) CHECK(r.stop_reason.empty());  // proved: no limit stopped it
   }
   crp::Limits st;
   st.max_states = 10;
