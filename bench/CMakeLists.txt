@@ -1,8 +1,10 @@
 # crp_bench: the benchmark harnesses behind `crp bench` and `crp scene bench`
-# (docs/performance.md). They compose the generators, the solvers of the
+# (docs/performance.md), and the paper's Section 6 experiments behind
+# `crp experiment` (docs/experiments.md). They compose the generators, the solvers of the
 # registry, the reduction and the scene oracle; the command line only calls them.
 add_library(crp_bench STATIC
   src/abstract_bench.cpp
+  src/experiment.cpp
   src/gadget_bench.cpp
   src/scene_bench.cpp
   src/stats.cpp)

@@ -4,6 +4,7 @@ add_executable(crp
   main.cpp
   output.cpp
   cmd_bench.cpp
+  cmd_experiment.cpp
   cmd_gen.cpp
   cmd_mpsat.cpp
   cmd_reduce.cpp

@@ -118,20 +118,29 @@ void add_scene_gen(CLI::App& scene, int* exit_code) {
   auto sp = std::make_shared<geo::SceneGenSpec>();
   auto out = std::make_shared<std::string>();
   CLI::App* sub = scene.add_subcommand("gen", "generate a seeded scene (paper Section 6.1 settings)");
-  sub->add_option("--setting", sp->setting, "S|C, R|A, O|N, e.g. SRN")->capture_default_str();
+  sub->add_option("--setting", sp->setting, "S|C, R|A, O|N, e.g. SRN; or badcase")->capture_default_str();
   sub->add_option("--objects", sp->objects, "number of objects, 1..100")->capture_default_str();
   sub->add_option("--exits", sp->exits, "number of exits, 1..4")->capture_default_str();
   sub->add_option("--obstacles", sp->obstacles, "static rectangular obstacles, 0..20")->capture_default_str();
   sub->add_option("--pieces", sp->pieces, "fraction of Tetris-like pieces, 0..1")->capture_default_str();
   sub->add_option("--size", sp->size, "workspace side (0: from the object count)")->capture_default_str();
   sub->add_option("--seed", sp->seed, "random seed (stored in meta.generator)")->capture_default_str();
+  sub->add_option("--exit-placement", sp->exit_placement,
+                  "first-top (e1 at the top middle) or random (every exit seeded along the boundary)")
+      ->capture_default_str();
+  sub->add_option("--repeat", sp->repeat, "setting badcase: copies of the Section 6.1 bad-case cell, 1..12")
+      ->capture_default_str();
   sub->add_option("-o,--output", *out, "output file (default: stdout)");
   sub->callback([sp, out, exit_code] {
     geo::SceneGenStats st;
     geo::Scene s = geo::generate_scene(*sp, &st);
     write_output(*out, geo::scene_to_json(s).dump(2) + "\n");
-    std::cerr << "crp scene gen: setting=" << sp->setting << " objects=" << sp->objects << " exits=" << sp->exits
-              << " seed=" << sp->seed << " (draws " << st.draws << ", candidates " << st.candidates
+    std::cerr << "crp scene gen: setting=" << sp->setting;
+    if (sp->setting == "badcase")
+      std::cerr << " repeat=" << sp->repeat << " objects=" << s.objects.size() << " exits=" << s.exits.size();
+    else
+      std::cerr << " objects=" << sp->objects << " exits=" << sp->exits;
+    std::cerr << " seed=" << sp->seed << " (draws " << st.draws << ", candidates " << st.candidates
               << ", neighbourhood checks " << st.local_checks << " of which rejected " << st.local_rejections << ")\n";
     *exit_code = kExitOk;
   });

@@ -244,6 +244,8 @@ int run_export_pddl(const std::string& instance, const std::string& domain, cons
 
 }  // namespace
 
+std::uint64_t parse_memory_size(const std::string& text) { return parse_memory(text); }
+
 void add_solve_verb(CLI::App& parent, bool scene_only, int* exit_code) {
   auto a = std::make_shared<SolveArgs>();
   CLI::App* sub = scene_only

@@ -6,6 +6,9 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
+#include <string>
+
 namespace crp::cli {
 
 // cmd_solve.cpp
@@ -16,6 +19,8 @@ void add_export(CLI::App& root, int* exit_code);    // crp export pddl
 // The one `solve` verb: `crp solve` and `crp scene solve` (scene_only: the
 // file is read as a crp-scene and the plan gets the oracle's statistics).
 void add_solve_verb(CLI::App& parent, bool scene_only, int* exit_code);
+// `--max-memory` sizes: bytes, or K/M/G/T (binary), at least 1M; UsageError otherwise.
+std::uint64_t parse_memory_size(const std::string& text);
 
 // cmd_gen.cpp
 void add_gen(CLI::App& root, int* exit_code);       // crp gen abstract
@@ -31,5 +36,7 @@ void add_mpsat(CLI::App& root, int* exit_code);
 void add_reduce(CLI::App& root, int* exit_code);
 void add_verify(CLI::App& root, int* exit_code);
 void add_bench(CLI::App& root, int* exit_code);
+// cmd_experiment.cpp
+void add_experiment(CLI::App& root, int* exit_code);  // crp experiment fig11|fig12|fig13|badcase|merge
 
 }  // namespace crp::cli

@@ -21,6 +21,7 @@ constexpr AddCommand kCommands[] = {
     crp::cli::add_solve,  crp::cli::add_check,  crp::cli::add_solvers, crp::cli::add_export,
     crp::cli::add_gen,    crp::cli::add_scene,  crp::cli::add_render,  crp::cli::add_mpsat,
     crp::cli::add_reduce, crp::cli::add_verify, crp::cli::add_bench,
+    crp::cli::add_experiment,
 };
 
 // The first command word that names no subcommand ("bogus" in `crp bogus`,

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <system_error>
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace crp::cli {
@@ -130,6 +131,24 @@ void write_rendered(const std::string& path, const std::function<void(const std:
   std::error_code ec;
   if (!fs::exists(tmp, ec)) fail(path, "the renderer wrote nothing");
   commit(tmp, path);
+}
+
+void append_line(const std::string& path, const std::string& line) {
+  const std::string text = line + "\n";
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) fail(path, std::strerror(errno));
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      fail(path, why);
+    }
+    done += static_cast<std::size_t>(w);
+  }
+  if (::close(fd) != 0) fail(path, std::strerror(errno));
 }
 
 }  // namespace crp::cli

@@ -29,6 +29,12 @@ void write_rendered(const std::string& path, const std::function<void(const std:
 // Creates `dir` and its parents; InputError "DIR: cannot create directory (reason)".
 void make_directories(const std::string& dir);
 
+// Appends `line` and a newline to `path` (created if absent) in one write(2),
+// so each appended record reaches the file before the call returns and a
+// killed process leaves at most one partial last line (docs/experiments.md,
+// "Resume"). Not atomic replace: the file grows in place.
+void append_line(const std::string& path, const std::string& line);
+
 // Flushes stdout and throws InputError if any write to it failed.
 void check_stdout();
 

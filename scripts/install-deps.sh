@@ -11,7 +11,7 @@ PKGS=(
   nlohmann-json3-dev libcli11-dev
   libcairo2-dev
   libompl-dev
-  python3
+  python3 python3-matplotlib parallel
   clang libclang-rt-14-dev
 )
 missing=()

@@ -47,9 +47,18 @@ constexpr int kWholeDraws = 200;
 constexpr long kWholeBudget = 1000;
 constexpr int kWholeObjects = 40;  // larger scenes start with dropping draws
 constexpr int kMaxDraws = 3;
+// The bad-case cell's blocker length (badcase_scene).
+constexpr double kBadcaseBlocker = 300;
 
 void check_spec(const SceneGenSpec& sp) {
   const std::string& st = sp.setting;
+  if (sp.exit_placement != "first-top" && sp.exit_placement != "random")
+    throw UsageError("exit placement '" + sp.exit_placement + "' must be first-top or random");
+  if (st == "badcase") {
+    if (sp.repeat < 1 || sp.repeat > 12) throw UsageError("repeat must be in [1, 12]");
+    return;
+  }
+  if (sp.repeat != 1) throw UsageError("repeat is for setting badcase only");
   if (st.size() != 3 || (st[0] != 'S' && st[0] != 'C') || (st[1] != 'R' && st[1] != 'A') ||
       (st[2] != 'O' && st[2] != 'N'))
     throw UsageError("setting '" + st + "' must be three letters: S|C, R|A, O|N (e.g. SRN)");
@@ -117,6 +126,7 @@ class Draw {
     j["meta"] = {{"generator",
                   {{"setting", st}, {"objects", sp_.objects}, {"exits", sp_.exits}, {"obstacles", sp_.obstacles},
                    {"pieces", sp_.pieces}, {"size", L_}, {"seed", sp_.seed}, {"attempt", attempt}}}};
+    if (sp_.exit_placement != "first-top") j["meta"]["generator"]["exit_placement"] = sp_.exit_placement;
     return j;
   }
 
@@ -143,13 +153,16 @@ class Draw {
   }
 
   // The first exit at the midpoint of the top side (the authors' default),
-  // the others at random places along the boundary, apart from each other.
+  // the others at random places along the boundary, apart from each other;
+  // with placement "random" the first one too (paper Section 6.2: "three
+  // exits selected randomly along the boundary").
   json exits() {
     json out = json::array();
     for (int e = 0; e < sp_.exits; ++e) {
       int edge = 2;
       double t = L_ / 2;
-      for (int tries = 0; e > 0; ++tries) {
+      const bool draw = e > 0 || sp_.exit_placement == "random";
+      for (int tries = 0; draw; ++tries) {
         edge = rng_.below(4);
         t = rng_.uniform(kExitWidth, L_ - kExitWidth);
         bool ok = true;
@@ -319,10 +332,69 @@ class Draw {
   std::vector<Point> centres_;
 };
 
+// The bad-case family of paper Section 6.1 ("a family of bad cases by
+// stacking the same pattern over and over"), in real geometry: `repeat`
+// copies of one cell side by side along the bottom wall, one exit per cell
+// (docs/scene.md, "badcase"). A cell is the Fig. 8 idea with the numbers
+// chosen so that greedy's mistake is as dear as this pattern allows: a long
+// bar above the exit can be grasped only at a narrow window at its far end
+// (cheap-looking) or right above the exit, where a short upright blocker
+// covers the upper finger; the blocker can be grasped only at its top end,
+// reached round the bar's near end. Static strips pin every other grasp.
+// Greedy takes the bar at its far end (the cheapest first move), then the
+// blocker; the optimum takes the blocker, then the bar above the exit.
+Scene badcase_scene(const SceneGenSpec& sp) {
+  constexpr double kCell = 700, kHeight = 600;
+  constexpr double kBar0 = 40, kBar1 = 560;   // the bar's far and near ends (x in the cell)
+  constexpr double kBlockTop = 167 + kBadcaseBlocker;
+  auto rect = [](double x0, double y0, double x1, double y1) {
+    return json::array({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+  };
+  const double W = kCell * sp.repeat;
+  json j;
+  j["format"] = "crp-scene";
+  j["version"] = 1;
+  j["name"] = "badcase-k" + std::to_string(sp.repeat);
+  j["workspace"] = rect(0, 0, W, kHeight);
+  j["robot"] = {{"radius", 30}};
+  j["gripper"] = {{"max_opening", 40}, {"finger", {{"width", 26}, {"depth", 14}}}, {"reach", 100}};
+  // 1 unit = 1 cm (the robot's radius 30 is about a youBot's half width);
+  // 0.5 m/s and 15 s per object for grasping and releasing (docs/scene.md).
+  j["timing"] = {{"speed", 50}, {"grasp_s", 10}, {"release_s", 5}};
+  json exits = json::array(), obstacles = json::array(), objects = json::array();
+  for (int c = 0; c < sp.repeat; ++c) {
+    const double X = kCell * c;
+    const std::string id = std::to_string(c + 1);
+    exits.push_back({{"name", "e" + id}, {"from", {X + 400, 0}}, {"to", {X + 600, 0}}});
+    auto strip = [&](const std::string& name, double x0, double y0, double x1, double y1) {
+      obstacles.push_back({{"name", name + id}, {"polygon", rect(X + x0, y0, X + x1, y1)}});
+    };
+    strip("above-far", kBar0 + 20, 167, 484, 177);
+    strip("above-near", 516, 167, kBar1, 177);
+    strip("below-far", kBar0 + 20, 123, 485, 133);
+    strip("below-near", 515, 123, kBar1, 133);
+    strip("blocker-left", 473, 181, 483, kBlockTop - 27);
+    strip("blocker-right", 517, 181, 527, kBlockTop - 27);
+    objects.push_back({{"name", "bar" + id}, {"polygon", rect(X + kBar0, 135, X + kBar1, 165)}});
+    objects.push_back({{"name", "blocker" + id}, {"polygon", rect(X + 485, 167, X + 515, kBlockTop)}});
+  }
+  j["exits"] = exits;
+  j["start"] = "e1";
+  j["obstacles"] = obstacles;
+  j["objects"] = objects;
+  j["meta"] = {{"generator", {{"setting", "badcase"}, {"repeat", sp.repeat}, {"objects", 2 * sp.repeat},
+                              {"exits", sp.repeat}, {"seed", sp.seed}}}};
+  return parse_scene(j, "generated scene");
+}
+
 }  // namespace
 
 Scene generate_scene(const SceneGenSpec& sp, SceneGenStats* stats) {
   check_spec(sp);
+  if (sp.setting == "badcase") {
+    if (stats) *stats = SceneGenStats{};
+    return badcase_scene(sp);
+  }
   SceneGenStats local;
   SceneGenStats& st = stats ? *stats : local;
   st = SceneGenStats{};

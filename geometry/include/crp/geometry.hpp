@@ -284,6 +284,14 @@ struct SceneGenSpec {
   double pieces = 0.0;          // fraction of objects that are Tetris-like pieces
   double size = 0.0;            // workspace side; 0 = chosen from the object count
   std::uint64_t seed = 1;
+  // "first-top": exit e1 at the middle of the top side, further exits at
+  // seeded random places; "random": every exit at a seeded random place
+  // along the boundary (paper Section 6.2, Fig. 13). docs/scene.md.
+  std::string exit_placement = "first-top";
+  // setting "badcase" only: copies of the Section 6.1 bad-case pattern
+  // placed side by side, one exit each (docs/scene.md, "badcase"); objects,
+  // exits and the other knobs are then fixed by the pattern.
+  int repeat = 1;
 };
 // What one generate_scene call spent (counted, for tests and benchmarks).
 struct SceneGenStats {

@@ -1,0 +1,153 @@
+#!/usr/bin/env python3
+"""Plots of the paper's Section 6 experiments (Tang & Yu, Figs. 11-13 and the
+Section 6.1 bad case) from the JSON-lines rows of `crp experiment`
+(docs/experiments.md). One PNG and one SVG per experiment found in the rows.
+
+A point (experiment, setting, solver, n) is the mean over its cases. As in the
+paper ("if one of the 20 cases exceeds the limit, no data point for that
+setting is included"), a point whose case failed (a limit hit, no plan,
+skipped, a generator error) has no data, and neither has any larger n of the
+same setting and solver; the plots mark where a line stops.
+
+usage: plot-experiments.py ROWS.jsonl [MORE.jsonl ...] -o OUTDIR
+"""
+import argparse
+import collections
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def failed(r):
+    return (r["status"] in ("skipped", "error", "unknown", "infeasible") or r["stop_reason"] != ""
+            or r["cost"] is None)
+
+
+def read_rows(paths):
+    rows, seen = [], set()
+    for path in paths:
+        with open(path, encoding="utf-8") as f:
+            for i, line in enumerate(f, 1):
+                try:
+                    r = json.loads(line)
+                except json.JSONDecodeError as e:
+                    sys.exit(f"{path}:{i}: not a JSON row ({e})")
+                key = (r["experiment"], r["setting"], r["n"], r["repeat"], r["seed"], r["exits"],
+                       r["exit_placement"], r["solver"])
+                if key not in seen:
+                    seen.add(key)
+                    rows.append(r)
+    return rows
+
+
+def points(rows):
+    """{(setting, solver): [(n, mean time, mean cost, cases)]} under the paper's rule."""
+    by = collections.defaultdict(lambda: collections.defaultdict(list))
+    for r in rows:
+        by[(r["setting"], r["solver"])][r["n"]].append(r)
+    out = {}
+    for line, per_n in by.items():
+        pts = []
+        for n in sorted(per_n):
+            cases = per_n[n]
+            if any(failed(r) for r in cases):
+                break  # no data here, nor at any larger n
+            t = sum(r["time_s"] for r in cases) / len(cases)
+            c = sum(r["cost"] for r in cases) / len(cases)
+            pts.append((n, t, c, len(cases)))
+        out[line] = pts
+    return out
+
+
+def save(fig, outdir, name):
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(outdir, f"{name}.{ext}"), dpi=110, bbox_inches="tight")
+    plt.close(fig)
+
+
+def time_cost_figure(rows, title, label_of, outdir, name):
+    pts = points(rows)
+    fig, (ax_t, ax_c) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for line in sorted(pts, key=lambda k: (k[0], k[1])):
+        p = pts[line]
+        if not p:
+            continue
+        ns = [x[0] for x in p]
+        ax_t.plot(ns, [max(x[1], 1e-4) for x in p], marker="o", label=label_of(line))
+        ax_c.plot(ns, [x[2] for x in p], marker="o", label=label_of(line))
+    ax_t.set_yscale("log")
+    ax_t.set_xlabel("number of objects n")
+    ax_t.set_ylabel("solver time per case, s (mean, log scale)")
+    ax_c.set_xlabel("number of objects n")
+    ax_c.set_ylabel("total travel cost (mean)")
+    for ax in (ax_t, ax_c):
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    seeds = sorted({r["seed"] for r in rows})
+    limit = sorted({r["time_limit"] for r in rows})
+    fig.suptitle(f"{title} ({len(seeds)} seeds per point, limit {', '.join(f'{x:g}' for x in limit)} s; "
+                 "a line stops where a case failed)", fontsize=10)
+    save(fig, outdir, name)
+
+
+def badcase_figure(rows, outdir):
+    by = collections.defaultdict(dict)
+    for r in rows:
+        if not failed(r):
+            by[r["repeat"]][r["solver_name"]] = r
+    ks = [k for k in sorted(by) if "greedy" in by[k] and "astar" in by[k]]
+    dist = [by[k]["greedy"]["cost"] / by[k]["astar"]["cost"] for k in ks]
+    exe = [by[k]["greedy"]["execution_time_s"] / by[k]["astar"]["execution_time_s"] for k in ks]
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    w = 0.38
+    ax.bar([k - w / 2 for k in ks], dist, w, label="travel distance, greedy / optimal")
+    ax.bar([k + w / 2 for k in ks], exe, w, label="execution time, greedy / optimal")
+    ax.axhline(2.1, color="C0", ls="--", lw=1, label="paper: distance 2.1x")
+    ax.axhline(1.4, color="C1", ls="--", lw=1, label="paper: execution time 1.4x")
+    for k, d, e in zip(ks, dist, exe):
+        ax.text(k - w / 2, d + 0.02, f"{d:.2f}", ha="center", fontsize=8)
+        ax.text(k + w / 2, e + 0.02, f"{e:.2f}", ha="center", fontsize=8)
+    ax.set_xticks(ks)
+    ax.set_xlabel("copies k of the bad-case pattern (2k objects, k exits)")
+    ax.set_ylabel("ratio")
+    ax.set_ylim(0, 2.4)
+    ax.legend(fontsize=8, loc="lower right")
+    ax.set_title("Section 6.1 bad case: greedy against the optimum (astar)", fontsize=10)
+    save(fig, outdir, "badcase")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("rows", nargs="+")
+    ap.add_argument("-o", "--outdir", required=True)
+    a = ap.parse_args()
+    rows = read_rows(a.rows)
+    os.makedirs(a.outdir, exist_ok=True)
+    by_exp = collections.defaultdict(list)
+    for r in rows:
+        by_exp[r["experiment"]].append(r)
+    made = []
+    if by_exp["fig11"]:
+        time_cost_figure(by_exp["fig11"], "Fig. 11: exact search (astar) on four settings",
+                         lambda line: line[0], a.outdir, "fig11")
+        made.append("fig11")
+    if by_exp["fig12"]:
+        time_cost_figure(by_exp["fig12"], "Fig. 12: SRN, multiple algorithms", lambda line: line[1], a.outdir, "fig12")
+        made.append("fig12")
+    if by_exp["fig13"]:
+        time_cost_figure(by_exp["fig13"], "Fig. 13: SRN with three random exits", lambda line: line[1], a.outdir,
+                         "fig13")
+        made.append("fig13")
+    if by_exp["badcase"]:
+        badcase_figure(by_exp["badcase"], a.outdir)
+        made.append("badcase")
+    print("wrote " + ", ".join(f"{m}.png/.svg" for m in made) + f" to {a.outdir}")
+
+
+if __name__ == "__main__":
+    main()
