@@ -32,6 +32,11 @@ seq 0 $((shards - 1)) | parallel --jobs "$jobs" --halt now,fail=1 --line-buffer 
   nice -n "$nice_level" "$crp" experiment "$exp" "$@" --shard "{}/$shards" -o "$out/shard-{}.jsonl"
 "$crp" experiment merge "$out"/shard-*.jsonl -o "$out/$exp.jsonl"
 echo "sweep-parallel: $exp: $(wc -l <"$out/$exp.jsonl") rows in $out/$exp.jsonl, $(( $(date +%s) - start )) s wall"
-if python3 -c 'import matplotlib' 2>/dev/null; then
-  python3 "$here/scripts/plot-experiments.py" "$out/$exp.jsonl" -o "$out"
-fi
+# Debian's python3-matplotlib is seen by /usr/bin/python3 (another python3
+# may come first in PATH).
+for py in /usr/bin/python3 python3; do
+  if "$py" -c 'import matplotlib' 2>/dev/null; then
+    "$py" "$here/scripts/plot-experiments.py" "$out/$exp.jsonl" -o "$out"
+    break
+  fi
+done

@@ -113,9 +113,15 @@ TEST_CASE("crp experiment: a smoke run of every experiment writes complete rows 
   CHECK(rows_of(dir + "/fig13.jsonl")[0]["exits"] == 3);
   CHECK(rows_of(dir + "/fig13.jsonl")[0]["exit_placement"] == "random");
   CHECK(rows_of(dir + "/badcase.jsonl")[0]["execution_time_s"].is_number());
-  if (std::system("python3 -c 'import matplotlib' 2>/dev/null") == 0) {
+  // Debian's python3-matplotlib lives under /usr/bin/python3, which another
+  // python3 first in PATH (pyenv, a venv) may not see.
+  std::string py;
+  for (const char* cand : {"/usr/bin/python3", "python3"})
+    if (py.empty() && std::system((std::string(cand) + " -c 'import matplotlib' 2>/dev/null").c_str()) == 0) py = cand;
+  if (py.empty()) WARN("matplotlib not installed: the plots are not checked (scripts/install-deps.sh)");
+  if (!py.empty()) {
     std::ofstream(dir + "/all.jsonl") << all;
-    const std::string cmd = "python3 " + q(std::string(CRP_SOURCE_DIR) + "/scripts/plot-experiments.py") + " " +
+    const std::string cmd = py + " " + q(std::string(CRP_SOURCE_DIR) + "/scripts/plot-experiments.py") + " " +
                             q(dir + "/all.jsonl") + " -o " + q(dir + "/plots") + " >/dev/null 2>&1";
     REQUIRE(std::system(cmd.c_str()) == 0);
     for (const char* fig : {"fig11", "fig12", "fig13", "badcase"})

@@ -83,6 +83,11 @@ run scene-check "$CRP" check "$S" exact.json --report exact-check.json; file exa
 run scene-check-greedy "$CRP" check "$S" greedy.json
 run render "$CRP" render "$S" exact.json -o exact.png; file exact.png
 run render-svg "$CRP" render "$S" greedy.json -o greedy.svg; file greedy.svg
+# docs/experiments.md: the bad-case family (paper Section 6.1), a rerun that
+# resumes (nothing to append), the scene it solves.
+run experiment-badcase "$CRP" experiment badcase --objects 1:2 -o badcase.jsonl
+run experiment-resume "$CRP" experiment badcase --objects 1:2 -o badcase.jsonl
+run badcase-gen "$CRP" scene gen --setting badcase --repeat 2 -o badcase2.json; file badcase2.json
 
 # scripts/demo.sh, step 6: the Fig. 4 gadgets as a scene to scale (large
 # files: checksums of their normalised text).

@@ -1,11 +1,14 @@
-// Scene generators (paper Section 6.1 settings S/C, R/A, O/N) and the
+// Scene generators (paper Section 6.1 settings S/C, R/A, O/N, its bad-case family,
+// and the random exits of Section 6.2) and the
 // importer of the authors' published test cases (../shared/external).
 #include "fixtures.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 using namespace crp::geo;
@@ -118,4 +121,55 @@ TEST_CASE("the authors' published test cases import and solve", "[import][shared
     CHECK(crp::plan_cost(p, r.steps) == Approx(r.cost));
   }
   CHECK(files >= 5);
+}
+
+TEST_CASE("exit placement random: every exit seeded along the boundary, first-top unchanged", "[generate]") {
+  SceneGenSpec g;
+  g.objects = 8;
+  g.exits = 3;
+  const Scene top = generate_scene(g);
+  CHECK(top.exits[0].mid().x == Approx(top.workspace[2].x / 2));  // the top side's middle
+  CHECK(!top.meta["generator"].contains("exit_placement"));
+  g.exit_placement = "random";
+  std::set<int> edges;
+  bool moved = false;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    g.seed = seed;
+    const Scene s = generate_scene(g);
+    CHECK(scene_to_json(s) == scene_to_json(generate_scene(g)));
+    CHECK(s.exits.size() == 3);
+    CHECK(s.meta["generator"]["exit_placement"] == "random");
+    edges.insert(s.exits[0].edge);
+    const Point m = s.exits[0].mid();
+    moved = moved || std::abs(m.x - top.exits[0].mid().x) > 1 || std::abs(m.y - top.exits[0].mid().y) > 1;
+  }
+  CHECK(moved);
+  CHECK(edges.size() >= 2);  // e1 is not tied to one side
+  g.exit_placement = "middle";
+  CHECK_THROWS_AS(generate_scene(g), crp::UsageError);
+}
+
+TEST_CASE("badcase: K copies of the Section 6.1 pattern, greedy pays more than the optimum in each", "[generate]") {
+  SceneGenSpec g;
+  g.setting = "badcase";
+  for (int k : {1, 3}) {
+    g.repeat = k;
+    const Scene s = generate_scene(g);
+    CHECK(s.objects.size() == static_cast<std::size_t>(2 * k));
+    CHECK(s.exits.size() == static_cast<std::size_t>(k));
+    CHECK(s.timing.given);
+    SceneProblem p(s);
+    crp::RunOptions ro;
+    const crp::Result gr = crp::solve(p, crp::parse_solver_spec("greedy"), ro);
+    const crp::Result op = crp::solve(p, crp::parse_solver_spec("astar"), ro);
+    REQUIRE(op.status == crp::Status::optimal);
+    CHECK(gr.cost > 1.3 * op.cost);
+    CHECK(p.object_name(gr.steps[0].object).rfind("bar", 0) == 0);      // greedy: a bar at its far end first
+    CHECK(p.object_name(op.steps[0].object) == "blocker1");             // the optimum: the blocker first
+  }
+  g.repeat = 0;
+  CHECK_THROWS_AS(generate_scene(g), crp::UsageError);
+  g.setting = "SRN";
+  g.repeat = 2;
+  CHECK_THROWS_AS(generate_scene(g), crp::UsageError);
 }
