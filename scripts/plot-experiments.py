@@ -9,7 +9,7 @@ setting is included"), a point whose case failed (a limit hit, no plan,
 skipped, a generator error) has no data, and neither has any larger n of the
 same setting and solver; the plots mark where a line stops.
 
-usage: plot-experiments.py ROWS.jsonl [MORE.jsonl ...] -o OUTDIR
+usage: plot-experiments.py ROWS.jsonl [MORE.jsonl ...] -o OUTDIR [--table]
 """
 import argparse
 import collections
@@ -62,6 +62,38 @@ def points(rows):
             pts.append((n, t, c, len(cases)))
         out[line] = pts
     return out
+
+
+def table(rows):
+    """Markdown: one line per (setting, solver, n) with the point's status under the paper's rule."""
+    by = collections.defaultdict(lambda: collections.defaultdict(list))
+    for r in rows:
+        by[(r["experiment"], r["setting"], r["solver"])][r["n"]].append(r)
+    out = ["| experiment | setting | solver | n | cases | failed / skipped | mean time s | max time s | "
+           "mean cost | mean gap to optimum |",
+           "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    opt = {}
+    for r in rows:
+        if r["status"] == "optimal":
+            opt[(r["experiment"], r["setting"], r["n"], r["repeat"], r["seed"])] = r["cost"]
+    for line in sorted(by):
+        stopped = False
+        for n in sorted(by[line]):
+            cases = by[line][n]
+            bad = [r for r in cases if failed(r)]
+            skipped = [r for r in bad if r["status"] == "skipped"]
+            ok = [r for r in cases if not failed(r)]
+            stopped = stopped or bool(bad)
+            gaps = [r["cost"] / opt[k] - 1 for r in ok
+                    if (k := (r["experiment"], r["setting"], r["n"], r["repeat"], r["seed"])) in opt and opt[k] > 0]
+            mt = sum(r["time_s"] for r in ok) / len(ok) if ok else float("nan")
+            xt = max((r["time_s"] for r in ok), default=float("nan"))
+            mc = sum(r["cost"] for r in ok) / len(ok) if ok else float("nan")
+            gap = f"{100 * sum(gaps) / len(gaps):.3f} %" if gaps else ""
+            status = f"{len(bad) - len(skipped)} / {len(skipped)}" + (" (no data)" if stopped else "")
+            out.append(f"| {line[0]} | {line[1]} | {line[2]} | {n} | {len(cases)} | {status} | {mt:.3g} | {xt:.3g} | "
+                       f"{mc:.6g} | {gap} |")
+    return "\n".join(out) + "\n"
 
 
 def save(fig, outdir, name):
@@ -125,8 +157,13 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("rows", nargs="+")
     ap.add_argument("-o", "--outdir", required=True)
+    ap.add_argument("--table", action="store_true", help="also write OUTDIR/table.md (one line per point)")
     a = ap.parse_args()
     rows = read_rows(a.rows)
+    if a.table:
+        os.makedirs(a.outdir, exist_ok=True)
+        with open(os.path.join(a.outdir, "table.md"), "w", encoding="utf-8") as f:
+            f.write(table(rows))
     os.makedirs(a.outdir, exist_ok=True)
     by_exp = collections.defaultdict(list)
     for r in rows:

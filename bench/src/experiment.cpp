@@ -57,9 +57,27 @@ std::string params_text(const SolverChoice& c) {
   return out;
 }
 
+// A setting is the generator's three letters, optionally with "+oK" (K
+// static obstacles) and "+pF" (a fraction F of Tetris-like pieces), the two
+// extra factors of paper Section 6.1: e.g. "SRN+o3", "SRN+p1".
 geo::SceneGenSpec scene_spec(const Row& r) {
   geo::SceneGenSpec g;
-  g.setting = r.setting;
+  g.setting = r.setting.substr(0, r.setting.find('+'));
+  for (std::size_t p = r.setting.find('+'); p != std::string::npos;) {
+    const std::size_t q = r.setting.find('+', p + 1);
+    const std::string mod = r.setting.substr(p + 1, q == std::string::npos ? std::string::npos : q - p - 1);
+    const std::string bad = "setting '" + r.setting + "': a modifier must be +oK (obstacles) or +pF (pieces)";
+    if (mod.size() < 2 || (mod[0] != 'o' && mod[0] != 'p')) throw UsageError(bad);
+    std::size_t used = 0;
+    try {
+      if (mod[0] == 'o') g.obstacles = std::stoi(mod.substr(1), &used);
+      else g.pieces = std::stod(mod.substr(1), &used);
+    } catch (const std::exception&) {
+      throw UsageError(bad);
+    }
+    if (used != mod.size() - 1) throw UsageError(bad);
+    p = q;
+  }
   g.seed = r.seed;
   if (r.setting == "badcase") {
     g.repeat = r.repeat;

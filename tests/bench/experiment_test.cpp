@@ -85,6 +85,26 @@ TEST_CASE("experiment specs are checked before any run") {
   s = tiny("fig12");
   s.time_limit = 0;
   CHECK_THROWS_AS(check_spec(s), crp::UsageError);
+  for (const char* bad : {"SRN+", "SRN+x2", "SRN+o", "SRN+o2x", "SRN+p2"}) {
+    s = tiny("fig12");
+    s.settings = {bad};
+    INFO(bad);
+    CHECK_THROWS_AS(check_spec(s), crp::UsageError);
+  }
+}
+
+TEST_CASE("experiment settings take the paper's two extra factors: +oK obstacles, +pF pieces") {
+  ExperimentSpec s = tiny("fig12");
+  s.settings = {"SRN+o2+p1"};
+  s.sizes = {4};
+  s.seeds = {1};
+  s.solvers = {"greedy"};
+  const auto plain = sweep(tiny("fig12"));
+  const auto rows = sweep(s);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0].setting == "SRN+o2+p1");
+  CHECK(rows[0].cost > 0);
+  CHECK(rows[0].cost != plain[2].cost);  // another scene than plain SRN n=4 seed 1
 }
 
 TEST_CASE("experiment rows survive the JSON-lines round trip; a broken line names its place") {

@@ -19,7 +19,10 @@ namespace crp::bench {
 // What to run. `experiment_defaults` fills the paper's values per figure.
 struct ExperimentSpec {
   std::string experiment;              // fig11 | fig12 | fig13 | badcase
-  std::vector<std::string> settings;   // scene settings (badcase: "badcase")
+  // scene settings: SRN, SRO, ... with optional "+oK" (K obstacles) and "+pF"
+  // (a fraction F of Tetris-like pieces), e.g. "SRN+o3" (paper Section 6.1's
+  // two extra factors); or "badcase"
+  std::vector<std::string> settings;
   std::vector<int> sizes;              // object counts n (badcase: repeats k)
   std::vector<std::uint64_t> seeds;    // scene generator seeds, one case each
   std::vector<std::string> solvers;    // registry specs, "name" or "name:k=v,..."
