@@ -102,9 +102,28 @@ def save(fig, outdir, name):
     plt.close(fig)
 
 
-def time_cost_figure(rows, title, label_of, outdir, name):
+def optima(rows):
+    """{case without solver: proven optimum}."""
+    return {(r["setting"], r["n"], r["repeat"], r["seed"], r["exits"]): r["cost"]
+            for r in rows if r["status"] == "optimal" and r["cost"]}
+
+
+def gap_points(rows, line, ns):
+    """Mean percent over the proven optimum of the solver's cases, per n (cases with an optimum only)."""
+    opt = optima(rows)
+    out = []
+    for n in ns:
+        g = [100 * (r["cost"] / opt[k] - 1) for r in rows
+             if (r["setting"], r["solver"], r["n"]) == (line[0], line[1], n) and not failed(r)
+             and (k := (r["setting"], r["n"], r["repeat"], r["seed"], r["exits"])) in opt]
+        out.append(sum(g) / len(g) if g else float("nan"))
+    return out
+
+
+def time_cost_figure(rows, title, label_of, outdir, name, gap=False):
     pts = points(rows)
-    fig, (ax_t, ax_c) = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, axes = plt.subplots(1, 3 if gap else 2, figsize=(16 if gap else 11, 4.2))
+    ax_t, ax_c = axes[0], axes[1]
     for line in sorted(pts, key=lambda k: (k[0], k[1])):
         p = pts[line]
         if not p:
@@ -112,6 +131,13 @@ def time_cost_figure(rows, title, label_of, outdir, name):
         ns = [x[0] for x in p]
         ax_t.plot(ns, [max(x[1], 1e-4) for x in p], marker="o", label=label_of(line))
         ax_c.plot(ns, [x[2] for x in p], marker="o", label=label_of(line))
+        if gap:
+            axes[2].plot(ns, gap_points(rows, line, ns), marker="o", label=label_of(line))
+    if gap:
+        axes[2].set_xlabel("number of objects n")
+        axes[2].set_ylabel("cost over the proven optimum, % (mean)")
+        axes[2].grid(True, alpha=0.3)
+        axes[2].legend(fontsize=8)
     ax_t.set_yscale("log")
     ax_t.set_xlabel("number of objects n")
     ax_t.set_ylabel("solver time per case, s (mean, log scale)")
@@ -174,11 +200,12 @@ def main():
                          lambda line: line[0], a.outdir, "fig11")
         made.append("fig11")
     if by_exp["fig12"]:
-        time_cost_figure(by_exp["fig12"], "Fig. 12: SRN, multiple algorithms", lambda line: line[1], a.outdir, "fig12")
+        time_cost_figure(by_exp["fig12"], "Fig. 12: SRN, multiple algorithms", lambda line: line[1], a.outdir, "fig12",
+                         gap=True)
         made.append("fig12")
     if by_exp["fig13"]:
         time_cost_figure(by_exp["fig13"], "Fig. 13: SRN with three random exits", lambda line: line[1], a.outdir,
-                         "fig13")
+                         "fig13", gap=True)
         made.append("fig13")
     if by_exp["badcase"]:
         badcase_figure(by_exp["badcase"], a.outdir)
