@@ -24,8 +24,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def failed(r):
-    return (r["status"] in ("skipped", "error", "unknown", "infeasible") or r["stop_reason"] != ""
-            or r["cost"] is None)
+    """As row_failed in bench/src/experiment.cpp: a proven optimum never fails."""
+    if r["status"] == "optimal":
+        return r["cost"] is None
+    return r["status"] != "feasible" or r["stop_reason"] != "" or r["cost"] is None
 
 
 def read_rows(paths):

@@ -150,9 +150,12 @@ std::string row_key(const Row& r) {
          std::to_string(r.seed) + "|" + std::to_string(r.exits) + "|" + r.exit_placement + "|" + r.solver;
 }
 
+// A proven optimum is never a failure, whatever stop_reason says (astar's
+// clustering probe can report the limit of its own short probe search on a
+// result it proved optimal); any other result stopped by a limit is one.
 bool row_failed(const Row& r) {
-  return r.status == "skipped" || r.status == "error" || r.status == "unknown" || r.status == "infeasible" ||
-         !r.stop_reason.empty() || r.cost < 0;
+  if (r.status == "optimal") return r.cost < 0;
+  return r.status != "feasible" || !r.stop_reason.empty() || r.cost < 0;
 }
 
 std::uint64_t case_index(const Row& r) {

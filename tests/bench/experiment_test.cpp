@@ -134,6 +134,25 @@ TEST_CASE("experiment rows survive the JSON-lines round trip; a broken line name
   CHECK_THROWS_AS(row_from_json("[1, 2]", "f:1"), crp::InputError);
 }
 
+TEST_CASE("experiment failures: a limit hit fails a case unless the result is a proven optimum") {
+  Row r;
+  r.cost = 10;
+  r.status = "optimal";
+  r.stop_reason = "expansion-limit";  // astar's clustering probe can leave its own limit here
+  CHECK(!row_failed(r));
+  r.status = "feasible";
+  CHECK(row_failed(r));
+  r.stop_reason = "";
+  CHECK(!row_failed(r));
+  for (const char* st : {"unknown", "infeasible", "skipped", "error"}) {
+    r.status = st;
+    CHECK(row_failed(r));
+  }
+  r.status = "feasible";
+  r.cost = -1;
+  CHECK(row_failed(r));
+}
+
 TEST_CASE("experiment sweeps: every case once, in order, each row complete") {
   const ExperimentSpec s = tiny("fig12");
   const std::vector<Row> rows = sweep(s);

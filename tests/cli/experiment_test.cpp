@@ -104,7 +104,8 @@ TEST_CASE("crp experiment: a smoke run of every experiment writes complete rows 
     for (const auto& row : rows) {
       for (const char* k : kFields) CHECK(row.contains(k));
       CHECK(row["experiment"] == runs[i].first);
-      CHECK(row["stop_reason"] == "");
+      CHECK((row["status"] == "optimal" || row["status"] == "feasible"));
+      if (row["status"] != "optimal") CHECK(row["stop_reason"] == "");
       CHECK(row["cost"].is_number());
       CHECK(row["steps"] == row["n"]);
     }

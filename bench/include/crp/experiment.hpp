@@ -64,7 +64,8 @@ struct Row {
 // A case's identity: the fields that fix what is run. Resume, sharding and
 // merge dedup all use it.
 std::string row_key(const Row& r);
-// A failed case: its point gets no data (a limit hit, no plan, an error, skipped).
+// A failed case: its point gets no data (a limit hit before the result was
+// proved optimal, no plan, an error, skipped).
 bool row_failed(const Row& r);
 
 // One JSON object on one line (no newline), fields in a fixed order.
