@@ -124,7 +124,7 @@ def gap_points(rows, line, ns):
 
 def time_cost_figure(rows, title, label_of, outdir, name, gap=False):
     pts = points(rows)
-    fig, axes = plt.subplots(1, 3 if gap else 2, figsize=(16 if gap else 11, 4.2))
+    fig, axes = plt.subplots(1, 3 if gap else 2, figsize=(16 if gap else 11, 4.4), constrained_layout=True)
     ax_t, ax_c = axes[0], axes[1]
     for line in sorted(pts, key=lambda k: (k[0], k[1])):
         p = pts[line]
