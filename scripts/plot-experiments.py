@@ -52,18 +52,19 @@ def points(rows):
     by = collections.defaultdict(lambda: collections.defaultdict(list))
     for r in rows:
         by[(r["setting"], r["solver"])][r["n"]].append(r)
-    out = {}
+    out, stops = {}, {}
     for line, per_n in by.items():
         pts = []
         for n in sorted(per_n):
             cases = per_n[n]
             if any(failed(r) for r in cases):
+                stops[line] = n
                 break  # no data here, nor at any larger n
             t = sum(r["time_s"] for r in cases) / len(cases)
             c = sum(r["cost"] for r in cases) / len(cases)
             pts.append((n, t, c, len(cases)))
         out[line] = pts
-    return out
+    return out, stops
 
 
 def table(rows):
@@ -123,7 +124,7 @@ def gap_points(rows, line, ns):
 
 
 def time_cost_figure(rows, title, label_of, outdir, name, gap=False):
-    pts = points(rows)
+    pts, stops = points(rows)
     fig, axes = plt.subplots(1, 3 if gap else 2, figsize=(16 if gap else 11, 4.4), constrained_layout=True)
     ax_t, ax_c = axes[0], axes[1]
     for line in sorted(pts, key=lambda k: (k[0], k[1])):
@@ -131,7 +132,10 @@ def time_cost_figure(rows, title, label_of, outdir, name, gap=False):
         if not p:
             continue
         ns = [x[0] for x in p]
-        ax_t.plot(ns, [max(x[1], 1e-4) for x in p], marker="o", label=label_of(line))
+        drawn = ax_t.plot(ns, [max(x[1], 1e-4) for x in p], marker="o", label=label_of(line))
+        if line in stops:  # the first n without data: a case failed there
+            ax_t.plot([stops[line]], [max(p[-1][1], 1e-4)], marker="x", ms=10, mew=2, ls="",
+                      color=drawn[0].get_color())
         ax_c.plot(ns, [x[2] for x in p], marker="o", label=label_of(line))
         if gap:
             axes[2].plot(ns, gap_points(rows, line, ns), marker="o", label=label_of(line))
@@ -151,7 +155,7 @@ def time_cost_figure(rows, title, label_of, outdir, name, gap=False):
     seeds = sorted({r["seed"] for r in rows})
     limit = sorted({r["time_limit"] for r in rows})
     fig.suptitle(f"{title} ({len(seeds)} seeds per point, limit {', '.join(f'{x:g}' for x in limit)} s; "
-                 "a line stops where a case failed)", fontsize=10)
+                 "x: the first n where a case failed, no data from there)", fontsize=10)
     save(fig, outdir, name)
 
 
