@@ -201,16 +201,23 @@ def main():
     for r in rows:
         by_exp[r["experiment"]].append(r)
     made = []
+
+    def by_solver(exp_rows):
+        """Line labels: the solver, with the setting when the rows hold more than one."""
+        many = len({r["setting"] for r in exp_rows}) > 1
+        return lambda line: f"{line[0]} {line[1]}" if many else line[1]
+
     if by_exp["fig11"]:
         time_cost_figure(by_exp["fig11"], "Fig. 11: exact search (astar) on four settings",
                          lambda line: line[0], a.outdir, "fig11")
         made.append("fig11")
     if by_exp["fig12"]:
-        time_cost_figure(by_exp["fig12"], "Fig. 12: SRN, multiple algorithms", lambda line: line[1], a.outdir, "fig12",
+        time_cost_figure(by_exp["fig12"], "Fig. 12: SRN, multiple algorithms", by_solver(by_exp["fig12"]), a.outdir,
+                         "fig12",
                          gap=True)
         made.append("fig12")
     if by_exp["fig13"]:
-        time_cost_figure(by_exp["fig13"], "Fig. 13: SRN with three random exits", lambda line: line[1], a.outdir,
+        time_cost_figure(by_exp["fig13"], "Fig. 13: SRN with three random exits", by_solver(by_exp["fig13"]), a.outdir,
                          "fig13", gap=True)
         made.append("fig13")
     if by_exp["badcase"]:
