@@ -2,6 +2,8 @@
 // (crp/experiment.hpp, docs/experiments.md): the cases of Figs. 11-13 and of
 // the Section 6.1 bad-case family, one row per solver run, with the paper's
 // rule that a point gets no data once one of its cases exceeds the limit.
+#include "runs.hpp"
+
 #include <crp/error.hpp>
 #include <crp/experiment.hpp>
 #include <crp/format.hpp>
@@ -12,7 +14,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 #include <tuple>
@@ -33,14 +34,6 @@ std::vector<std::uint64_t> seeds(std::uint64_t lo, std::uint64_t hi) {
   std::vector<std::uint64_t> v;
   for (std::uint64_t x = lo; x <= hi; ++x) v.push_back(x);
   return v;
-}
-
-long rss_kib() {
-  std::ifstream st("/proc/self/status");
-  std::string line;
-  while (std::getline(st, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
-  return -1;
 }
 
 double secs_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -302,7 +295,7 @@ Row run_case(const ExperimentSpec& s, const Row& id) {
   r.oracle_queries = p.stats().queries;
   r.peak_bytes = res.peak_bytes;
   r.time_s = res.time_s;
-  r.peak_rss_kib = rss_kib();
+  r.peak_rss_kib = peak_rss_kib();
   return r;
 }
 
