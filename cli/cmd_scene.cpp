@@ -150,11 +150,9 @@ void add_scene_import(CLI::App& scene, int* exit_code) {
   sub->add_option("--max-opening", a->opt.gripper.max_opening, "gripper opening")->capture_default_str();
   sub->add_option("-o,--output", a->out, "output crp-scene (default: stdout)");
   sub->callback([a, exit_code] {
-    std::ifstream in(a->file);
-    if (!in) throw InputError(a->file + ": cannot open file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    geo::Scene s = geo::import_authors(ss.str(), a->opt, std::filesystem::path(a->file).filename().string());
+    // Regular files only, at most 256 MiB (docs/formats.md, "Input limits").
+    const std::string text = input::read_file(a->file);
+    geo::Scene s = geo::import_authors(text, a->opt, std::filesystem::path(a->file).filename().string());
     write_output(a->out, geo::scene_to_json(s).dump(2) + "\n");
     *exit_code = kExitOk;
   });

@@ -6,6 +6,7 @@
 #include "plane.hpp"
 
 #include <crp/geometry.hpp>
+#include <crp/input.hpp>  // short quotes of bad tokens
 
 #include <cmath>
 #include <sstream>
@@ -31,7 +32,9 @@ struct Tokens {
     const std::string& s = t[i].first;
     char* end = nullptr;
     double x = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size() || !std::isfinite(x)) fail(std::string("expected ") + what + ", got '" + s + "'");
+    // strtod takes "nan", "inf" and gives inf for 1e309: only finite numbers pass.
+    if (end != s.c_str() + s.size() || !std::isfinite(x))
+      fail(std::string("expected ") + what + ", got '" + input::quote(s) + "'");
     ++i;
     return x;
   }
@@ -87,18 +90,27 @@ json import_exits(const json& ws, const ImportOptions& opt, double radius) {
 }
 
 // Overlapping footprints are taken as stacked in file order (later on top).
+// Bounding boxes filter the pairs before the exact overlap test.
 json import_objects(const std::vector<json>& polys) {
   json objs = json::array();
   std::vector<Polygon> shapes;
+  std::vector<Box> boxes;
   std::vector<int> levels;
   for (std::size_t k = 0; k < polys.size(); ++k) {
     Polygon p;
-    for (const auto& q : polys[k]) p.push_back({q[0].get<double>(), q[1].get<double>()});
+    Box b;
+    for (const auto& q : polys[k]) {
+      p.push_back({q[0].get<double>(), q[1].get<double>()});
+      b.add(p.back());
+    }
     if (polygon_area(p) < 0) std::reverse(p.begin(), p.end());
     int level = 0;
-    for (std::size_t q = 0; q < shapes.size(); ++q)
+    for (std::size_t q = 0; q < shapes.size(); ++q) {
+      if (!boxes[q].overlaps(b, 1e-9)) continue;  // apart boxes: the interiors cannot overlap
       if (interiors_overlap(shapes[q], p, 1e-9)) level = std::max(level, levels[q] + 1);
+    }
     shapes.push_back(p);
+    boxes.push_back(b);
     levels.push_back(level);
     json o = {{"name", "o" + std::to_string(k + 1)}, {"polygon", polys[k]}};
     if (level) o["level"] = level;
@@ -135,7 +147,7 @@ Scene import_authors(const std::string& text, const ImportOptions& opt, std::str
     for (int m = 0; m < M; ++m)
       obstacles.push_back({{"name", "obstacle" + std::to_string(m + 1)}, {"polygon", tk.polygon()}});
   }
-  if (!tk.done()) tk.fail("unexpected trailing data '" + tk.t[tk.i].first + "'");
+  if (!tk.done()) tk.fail("unexpected trailing data '" + input::quote(tk.t[tk.i].first) + "'");
 
   const json exits = import_exits(ws, opt, radius);
   json j = {{"format", "crp-scene"},

@@ -322,6 +322,11 @@ Exit read_exit(const Reader& rd, const json& e, const std::string& path, const S
 void read_exits_and_start(const Reader& rd, const json& doc, Scene& s, double on_tol) {
   const json& exits = rd.field(doc, "", "exits");
   if (!exits.is_array() || exits.empty()) rd.fail("exits", "must be a non-empty array");
+  // The exit travel matrix has |E|^2 entries and its closure costs |E|^3: a
+  // bound on |E| keeps the work near the file's size (docs/scene.md).
+  constexpr std::size_t kMaxExits = 1024;
+  if (exits.size() > kMaxExits)
+    rd.fail("exits", std::to_string(exits.size()) + " exits; at most " + std::to_string(kMaxExits) + " are read");
   std::set<std::string> exit_names;
   for (std::size_t i = 0; i < exits.size(); ++i) {
     const std::string path = at("exits", i);

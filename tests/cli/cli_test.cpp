@@ -238,7 +238,7 @@ TEST_CASE("crp check: 0 valid, 1 invalid, 3 unreadable, 2 usage") {
 
   r = run_crp("check " + q(inst) + " " + q(tmp("missing.json")));
   CHECK(r.code == 3);
-  CHECK(has(r.err, "cannot read file"));
+  CHECK(has(r.err, "cannot open file"));
   r = run_crp("check " + q(tmp("missing.json")) + " " + q(plan));
   CHECK(r.code == 3);
 

@@ -4,6 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -150,4 +155,18 @@ TEST_CASE("scene readers: a number out of range, deep nesting and a directory ar
   }
   CHECK_FALSE(std::filesystem::exists(tmp("never.png")));
   CHECK_FALSE(std::filesystem::exists(tmp("never.json")));
+}
+
+TEST_CASE("scene import: a directory, a FIFO and a device are input errors (exit 3), no output", "[cli]") {
+  const std::string fifo = tmp("import-fifo-" + std::to_string(::getpid()));
+  std::remove(fifo.c_str());
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);  // never opened by the reader: stat comes first
+  const std::string out = tmp("import-never.json");
+  std::filesystem::remove(out);
+  for (const std::string& f : {std::string(CRP_TEST_TMP), fifo, std::string("/dev/null")}) {
+    INFO(f);
+    CHECK(run("scene import " + f + " -o " + out) == 3);
+  }
+  CHECK_FALSE(std::filesystem::exists(out));
+  std::remove(fifo.c_str());
 }

@@ -1,5 +1,6 @@
 // Scene generators (paper Section 6.1 settings S/C, R/A, O/N) and the
-// importer of the authors' published test cases (../shared/external).
+// importer of the authors' published test cases (../shared/external), and
+// its rejection of non-finite numbers with short quotes.
 #include "fixtures.hpp"
 
 #include <catch2/catch.hpp>
@@ -88,6 +89,31 @@ TEST_CASE("the importer reads a hand-written authors' file and rejects bad ones"
   }
   CHECK_THROWS_AS(import_authors("30\n1\n4\n0 0\n1 1\n1 0\n0 1\n4\n0 0\n0 10\n10 10\n10 0\n", ImportOptions{}, "x"),
                   crp::InputError);  // bow-tie object
+}
+
+TEST_CASE("the importer rejects NaN, infinities and 1e309 and quotes a bad token by a short prefix", "[import]") {
+  const std::string tail = "4\n0 0\n0 1000\n1000 1000\n1000 0\n";
+  auto message = [](const std::string& text) {
+    try {
+      import_authors(text, ImportOptions{}, "t.txt");
+    } catch (const crp::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  for (const std::string& bad : {"nan", "NaN", "inf", "-infinity", "1e309", "-1e309"}) {
+    INFO(bad);
+    CHECK(message(bad + "\n0\n" + tail) == "t.txt:1: expected the robot radius, got '" + bad + "'");
+    CHECK(message("30\n0\n4\n0 0\n0 " + bad + "\n1000 1000\n1000 0\n") ==
+          "t.txt:5: expected a y coordinate, got '" + bad + "'");
+  }
+  const std::string huge(1000000, '7');
+  std::string m = message("30\n0\n" + tail + "1\n3\n0 0\n1 1\n" + huge + "x 5\n");
+  CHECK(m == "t.txt:12: expected an x coordinate, got '" + huge.substr(0, 60) + "... (1000001 characters)'");
+  m = message("30\n0\n" + tail + "0\n" + huge + "\n");
+  CHECK(m == "t.txt:9: unexpected trailing data '" + huge.substr(0, 60) + "... (1000000 characters)'");
+  // A declared count far above what the file holds stops at the end of the file.
+  CHECK(message("30\n100000\n" + tail) == "t.txt:7: unexpected end of file, expected a vertex count");
 }
 
 TEST_CASE("the authors' published test cases import and solve", "[import][shared]") {

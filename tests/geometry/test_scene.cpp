@@ -63,6 +63,13 @@ TEST_CASE("bad scenes are rejected with the JSON path", "[scene]") {
     CHECK(has(m, "objects[1]"));
     CHECK(has(m, "not inside the workspace"));
   }
+  SECTION("more than 1024 exits (docs/formats.md, \"Input limits\")") {
+    json j = test::room();
+    j["exits"] = json::array();
+    for (int i = 0; i < 1025; ++i)
+      j["exits"].push_back({{"name", "x" + std::to_string(i)}, {"from", {i * 0.5, 0}}, {"to", {i * 0.5 + 0.25, 0}}});
+    CHECK(has(error_of(j), "t.json: exits: 1025 exits; at most 1024 are read"));
+  }
   SECTION("exit off the boundary") {
     json j = test::room();
     j["exits"][0]["from"] = {400, 5};

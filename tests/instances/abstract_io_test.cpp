@@ -136,6 +136,11 @@ TEST_CASE("exits: missing, wrong type, empty, duplicate, unknown start") {
   CHECK(has(error_of(d), "start: an exit reference must be a string"));
   d.erase("start");
   CHECK(has(error_of(d), "missing required field 'start'"));
+  // At most 1024 exits (docs/formats.md, "Input limits"), refused before exit_travel is read.
+  d = base_doc();
+  d["exits"] = json::array();
+  for (int i = 0; i < 1025; ++i) d["exits"].push_back("x" + std::to_string(i));
+  CHECK(has(error_of(d), "exits: 1025 exits; at most 1024 are read"));
 }
 
 TEST_CASE("exit_travel: required with several exits, square, finite, >= 0, zero diagonal") {

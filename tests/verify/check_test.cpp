@@ -2,14 +2,23 @@
 // #checker): valid plans are accepted with their replayed cost; every kind of
 // corruption (wrong cost, option, object, duplicate or missing step, violated
 // requirement, wrong enter/leave, total mismatch, inconsistent status) is
-// rejected; malformed files are "unreadable" (exit 3). A property test replays
+// rejected; malformed files are "unreadable" (exit 3), and so are inputs past
+// the limits of docs/formats.md "Input limits" (not a regular file, too
+// large, too deep, 1e309, over 1024 exits), with bad values quoted by a short
+// prefix. A property test replays
 // plans of a registry solver on seeded random instances and checks that random
 // single-field corruptions are always rejected.
 #include <crp/check.hpp>
+#include <crp/input.hpp>
 #include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
@@ -260,7 +269,7 @@ TEST_CASE("check_plan_files names the file it cannot read") {
   CHECK(v.valid);
   v = crp::check::check_plan_files(inst, dir + "/missing-plan.json");
   CHECK_FALSE(v.readable);
-  CHECK(has(v.message, "missing-plan.json: cannot read file"));
+  CHECK(has(v.message, "missing-plan.json: cannot open file"));
   std::ofstream(plan) << "{";
   v = crp::check::check_plan_files(inst, plan);
   CHECK_FALSE(v.readable);
@@ -358,4 +367,121 @@ TEST_CASE("property: registry plans on random instances are valid and single cor
     ++checked;
   }
   CHECK(checked >= 100);
+}
+
+// ------------------------------------------- input limits (docs/formats.md, "Input limits") ---
+
+namespace {
+
+std::string limit_path(const std::string& name) {
+  return std::string(CRP_TEST_TMP) + "/check_limits_" + std::to_string(::getpid()) + "_" + name;
+}
+
+}  // namespace
+
+TEST_CASE("check_plan_files: a directory, a FIFO, a device and an oversized file are unreadable, one message each") {
+  const std::string inst = limit_path("inst.json"), plan = limit_path("plan.json");
+  std::ofstream(inst) << kFig;
+  std::ofstream(plan) << good_plan().dump();
+  REQUIRE(crp::check::check_plan_files(inst, plan).valid);
+
+  const std::string fifo = limit_path("fifo");
+  std::remove(fifo.c_str());
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);  // never opened: reading it would block without a writer
+  const std::string big = limit_path("big.json");
+  std::ofstream(big) << "{";
+  std::filesystem::resize_file(big, crp::input::kMaxFileBytes + 1);  // sparse: costs no disk
+  struct Case {
+    std::string path, why;
+  };
+  for (const Case& c : {Case{CRP_TEST_TMP, "is a directory, not a file"},
+                        Case{fifo, "not a regular file (a FIFO, socket or device)"},
+                        Case{"/dev/null", "not a regular file (a FIFO, socket or device)"},
+                        Case{big, "file too large"}}) {
+    for (bool as_plan : {false, true}) {
+      INFO(c.path << (as_plan ? " as the plan" : " as the instance"));
+      const Verdict v = as_plan ? crp::check::check_plan_files(inst, c.path) : crp::check::check_plan_files(c.path, plan);
+      CHECK_FALSE(v.readable);
+      CHECK(v.message == c.path + ": " + c.why +
+                             (c.why == "file too large" ? " (" + std::to_string(crp::input::kMaxFileBytes + 1) +
+                                                              " bytes; the limit is " +
+                                                              std::to_string(crp::input::kMaxFileBytes) + ")"
+                                                        : ""));
+      CHECK(v.message.find('\n') == std::string::npos);
+    }
+  }
+  std::remove(fifo.c_str());
+  std::remove(big.c_str());
+}
+
+TEST_CASE("checker: 1e309, NaN and deep nesting are unreadable; a bad value is quoted by a short prefix") {
+  const std::string gp = good_plan().dump();
+  std::string inst = kFig;
+  // A number out of the range of a double, and JSON's missing NaN.
+  expect_unreadable(std::string(inst).replace(inst.find("\"cost\": 2.0"), 11, "\"cost\": 1e309"), gp,
+                    "instance: not valid JSON");
+  expect_unreadable(std::string(inst).replace(inst.find("\"cost\": 2.0"), 11, "\"cost\": NaN"), gp,
+                    "instance: not valid JSON");
+  json p = good_plan();
+  std::string pt = p.dump();
+  expect_unreadable(kFig, std::string(pt).replace(pt.find("8.5"), 3, "1e309"), "plan: not valid JSON");
+  // 300,000 nested arrays: refused while parsing, before any document is built.
+  const std::string deep = std::string(300000, '[') + std::string(300000, ']');
+  expect_unreadable(deep, gp, "instance: (document): nesting deeper than 256 levels");
+  expect_unreadable(kFig, "{\"meta\": " + deep + "}", "plan: (document): nesting deeper than 256 levels");
+
+  // A megabyte-long name is quoted by its first 60 characters and its length.
+  const std::string huge(1000000, 'x');
+  p = good_plan();
+  p["steps"][0]["object"] = huge;
+  Verdict v = run(p);
+  CHECK(v.readable);
+  CHECK_FALSE(v.valid);
+  CHECK(has(v.message, "unknown object '" + huge.substr(0, 60) + "... (1000000 characters)'"));
+  CHECK(v.message.size() < 200);
+  p = good_plan();
+  p["status"] = huge;
+  v = run(p);
+  CHECK_FALSE(v.readable);
+  CHECK(v.message.size() < 200);
+  // The JSON library's own message quotes the token it was reading: cut too.
+  v = check_plan_text("{\"name\": \"" + huge + "\x01\"}", gp);
+  CHECK_FALSE(v.readable);
+  CHECK(has(v.message, "instance: not valid JSON"));
+  CHECK(has(v.message, " characters)"));
+  CHECK(v.message.size() < 400);
+  v = check_plan_text("{\"cost\": 1" + std::string(1000, '0') + "e400}", gp);
+  CHECK_FALSE(v.readable);
+  CHECK(v.message.size() < 400);
+}
+
+TEST_CASE("checker: at most 1024 exits are read, and the feasibility test is linear in the requirements") {
+  json inst = json::parse(kFig);
+  inst["exits"] = json::array();
+  for (int i = 0; i < 1025; ++i) inst["exits"].push_back("x" + std::to_string(i));
+  inst["start"] = "x0";
+  inst.erase("exit_travel");  // would be 1025 x 1025: refused before it is read
+  Verdict v = check_plan_text(inst.dump(), good_plan().dump());
+  CHECK_FALSE(v.readable);
+  CHECK(v.message == "instance: exits: 1025 exits; at most 1024 are read");
+
+  // A chain of 20,000 objects, object k requiring k + 1: one plan exists (in
+  // reverse file order), so an infeasible claim is invalid; closing the chain
+  // into a cycle makes the same claim valid.
+  const int n = 20000;
+  json chain = {{"format", "crp-abstract"}, {"version", 1}, {"exits", {"M"}}, {"start", "M"}, {"objects", json::array()}};
+  for (int k = 0; k < n; ++k) {
+    json req = k + 1 < n ? json::array({"o" + std::to_string(k + 1)}) : json::array();
+    chain["objects"].push_back(
+        {{"name", "o" + std::to_string(k)},
+         {"options", {{{"enter", "M"}, {"leave", "M"}, {"cost", 1}, {"requires", req}}}}});
+  }
+  json claim = {{"format", "crp-plan"}, {"version", 1}, {"status", "infeasible"}};
+  v = check_plan_text(chain.dump(), claim.dump());
+  CHECK(v.readable);
+  CHECK_FALSE(v.valid);
+  CHECK(has(v.message, "status 'infeasible' but the instance has a plan"));
+  chain["objects"][n - 1]["options"][0]["requires"] = json::array({"o0"});
+  v = check_plan_text(chain.dump(), claim.dump());
+  CHECK(v.valid);
 }

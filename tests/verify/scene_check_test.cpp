@@ -4,7 +4,9 @@
 // would miss, RRT* converges around one square obstacle to the analytic
 // length, every kind of corrupted scene plan is rejected with the right
 // message, visibility cost <= RRT* cost on generated scenes, and the SE(2)
-// rectangle passes a gap the circumscribing disc cannot.
+// rectangle passes a gap the circumscribing disc cannot. Its readers refuse
+// what docs/formats.md "Input limits" refuses (not a regular file, 1e309,
+// deep nesting, over 1024 exits) and quote long values by a short prefix.
 #include <crp/scene_check.hpp>
 
 #include "../../verify/scene_check/src/scene_geom.hpp"
@@ -20,10 +22,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -860,4 +864,71 @@ TEST_CASE("scene_check CLI: valid 0, unconfirmed 5 (budget too small, infeasible
   CHECK(slurp(out).find("unconfirmed: the plan claims infeasible") != std::string::npos);
   CHECK(run_cli(s + " " + pb + " --rrt-iterations 1 --rrt-max-iterations 1", out) == crp::kExitInvalid);
   CHECK(slurp(out).find("invalid: steps[1] (object 'a'): path_in segment 0") != std::string::npos);
+}
+
+// ------------------------------------------- input limits (docs/formats.md, "Input limits") ---
+
+TEST_CASE("scene_check: a directory, a FIFO and a device are unreadable with one message", "[scene_check]") {
+  const std::string dir = std::string(CRP_TEST_TMP) + "/scene_check_limits_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string scene = dir + "/scene.json", plan = dir + "/plan.json", fifo = dir + "/fifo";
+  std::ofstream(scene) << room().dump();
+  std::ofstream(plan) << R"({"format": "crp-plan", "version": 1, "status": "unknown"})";
+  sc::Options o;
+  o.replan = false;
+  REQUIRE(sc::check_files(scene, plan, o).readable);
+  std::remove(fifo.c_str());
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);  // never opened: reading it would block without a writer
+  for (const auto& [path, why] : {std::pair<std::string, std::string>{dir, "is a directory, not a file"},
+                                  {fifo, "not a regular file (a FIFO, socket or device)"},
+                                  {"/dev/null", "not a regular file (a FIFO, socket or device)"}}) {
+    INFO(path);
+    sc::Report r = sc::check_files(path, plan, o);
+    CHECK_FALSE(r.readable);
+    CHECK(r.message == path + ": " + why);
+    r = sc::check_files(scene, path, o);
+    CHECK_FALSE(r.readable);
+    CHECK(r.message == path + ": " + why);
+  }
+  std::remove(fifo.c_str());
+}
+
+TEST_CASE("scene_check: 1e309, deep nesting, too many exits and long names are unreadable, quoted short",
+          "[scene_check]") {
+  sc::Options o;
+  o.replan = false;
+  const std::string plan = R"({"format": "crp-plan", "version": 1, "status": "unknown"})";
+  auto unreadable = [&](const std::string& scene_text, const std::string& plan_text, const std::string& part) {
+    sc::Report r;
+    REQUIRE_NOTHROW(r = sc::check(scene_text, plan_text, o));
+    INFO(r.message.substr(0, 300));
+    CHECK_FALSE(r.readable);
+    CHECK(r.message.find(part) != std::string::npos);
+    CHECK(r.message.size() < 400);
+  };
+  std::string text = room().dump();
+  unreadable(std::string(text).replace(text.find("\"radius\":30"), 11, "\"radius\":1e309"), plan,
+             "scene: not valid JSON");
+  const std::string deep = std::string(300000, '[') + std::string(300000, ']');
+  unreadable(text.substr(0, text.size() - 1) + ",\"meta\":" + deep + "}", plan,
+             "scene: (document): nesting deeper than 256 levels");
+  unreadable(text, "{\"meta\":" + deep + "}", "plan: (document): nesting deeper than 256 levels");
+
+  json s = room();
+  s["exits"] = json::array();
+  for (int i = 0; i < 1025; ++i)  // tiny slots along the bottom edge
+    s["exits"].push_back({{"name", "x" + std::to_string(i)}, {"from", {i * 0.5, 0}}, {"to", {i * 0.5 + 0.25, 0}}});
+  unreadable(s.dump(), plan, "exits: 1025 exits; at most 1024 are read");
+
+  s = room();
+  s["planner"] = {{"disc_sides", 100000}};  // docs/scene.md: 4..256
+  unreadable(s.dump(), plan, "planner.disc_sides: must be an integer in [4, 256]");
+
+  const std::string huge(1000000, 'q');
+  s = room();
+  s["start"] = huge;
+  unreadable(s.dump(), plan, "start: unknown exit '" + huge.substr(0, 60) + "... (1000000 characters)'");
+  s = room();
+  s["objects"] = {rect(huge, 500, 500, 40, 20, 0), rect(huge, 300, 300, 40, 20, 0)};
+  unreadable(s.dump(), plan, "duplicate object name '" + huge.substr(0, 60) + "...");
 }

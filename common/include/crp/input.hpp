@@ -36,6 +36,23 @@ inline std::string quote_value(const nlohmann::json& v) {
   return quote(std::string_view(v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
 }
 
+// A JSON library message (parse_error, out_of_range) cut for an error
+// message: nlohmann quotes the whole token it was reading ("last read:
+// '...'", "number overflow parsing '...'"), which can be a megabyte-long
+// string or run of digits; that token is cut to kQuoteChars like any value.
+inline std::string short_what(std::string_view what) {
+  for (std::string_view marker : {std::string_view("last read: '"), std::string_view("parsing '")}) {
+    const std::size_t at = what.find(marker);
+    if (at == std::string_view::npos) continue;
+    const std::size_t from = at + marker.size();
+    const std::size_t to = what.rfind('\'');
+    if (to == std::string_view::npos || to < from) break;
+    return std::string(what.substr(0, from)) + quote(what.substr(from, to - from)) + std::string(what.substr(to));
+  }
+  if (what.size() <= 4 * kQuoteChars) return std::string(what);
+  return std::string(what.substr(0, 4 * kQuoteChars)) + "... (" + std::to_string(what.size()) + " characters)";
+}
+
 // The whole content of a regular file. Throws InputError "PATH: why" when the
 // path does not exist, is not a regular file (a directory, FIFO, socket or
 // device), is larger than max_bytes, or cannot be read.

@@ -76,6 +76,11 @@ Instance parse_instance(const json& doc, std::string_view source) {
   const json& exits = rd.field(doc, "", "exits");
   if (!exits.is_array()) rd.fail("exits", std::string("must be an array of names, got ") + exits.type_name());
   if (exits.empty()) rd.fail("exits", "at least one exit is required");
+  // The travel closure costs |E|^3: a bound on |E| keeps the work near the
+  // file's size (docs/formats.md, "Input limits").
+  constexpr std::size_t kMaxExits = 1024;
+  if (exits.size() > kMaxExits)
+    rd.fail("exits", std::to_string(exits.size()) + " exits; at most " + std::to_string(kMaxExits) + " are read");
   std::unordered_map<std::string, int> exit_id;
   for (std::size_t i = 0; i < exits.size(); ++i) {
     auto nm = rd.name(exits[i], at("exits", i), "an exit name");

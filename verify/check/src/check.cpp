@@ -10,15 +10,14 @@
 // readable=false (exit 3); a well-formed plan whose claims do not hold ->
 // valid=false (exit 1); otherwise valid=true with the replayed cost.
 #include <crp/check.hpp>
+#include <crp/input.hpp>  // crp_common's input guards: regular files, size, nesting, short quotes
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,6 +25,13 @@ namespace crp::check {
 namespace {
 
 using nlohmann::json;
+using input::quote;
+using input::quote_value;
+
+// At most this many exits (docs/formats.md, "Input limits"): the closure of
+// exit_travel costs |E|^3, so a bound on |E| keeps the work near the size
+// of the file.
+constexpr std::size_t kMaxExits = 1024;
 
 // Thrown for malformed input (-> readable=false) and for a failed claim
 // (-> valid=false). Local to this file on purpose: nothing shared.
@@ -87,14 +93,14 @@ std::string nonempty_string(const json& v, const std::string& path) {
 double cost_value(const json& v, const std::string& path) {
   if (!v.is_number()) bad_instance(path, std::string("expected a number, got ") + v.type_name());
   double x = v.get<double>();
-  if (!std::isfinite(x) || x < 0) bad_instance(path, "expected a finite number >= 0, got " + v.dump());
+  if (!std::isfinite(x) || x < 0) bad_instance(path, "expected a finite number >= 0, got " + quote_value(v));
   return x;
 }
 
 int exit_ref(const CInstance& ci, const json& x, const std::string& path) {
   std::string nm = nonempty_string(x, path);
   auto it = ci.exit_of.find(nm);
-  if (it == ci.exit_of.end()) bad_instance(path, "unknown exit '" + nm + "'");
+  if (it == ci.exit_of.end()) bad_instance(path, "unknown exit '" + quote(nm) + "'");
   return it->second;
 }
 
@@ -102,20 +108,22 @@ int exit_ref(const CInstance& ci, const json& x, const std::string& path) {
 void read_header_and_exits(const json& d, CInstance& ci) {
   if (!d.is_object()) bad_instance("", std::string("expected a JSON object, got ") + d.type_name());
   const json& f = need(d, "", "format");
-  if (f != json("crp-abstract")) bad_instance("format", "expected \"crp-abstract\", got " + f.dump());
+  if (f != json("crp-abstract")) bad_instance("format", "expected \"crp-abstract\", got " + quote_value(f));
   const json& v = need(d, "", "version");
   if (!v.is_number_integer() || v.get<long long>() != 1)
-    bad_instance("version", "expected 1, got " + v.dump());
+    bad_instance("version", "expected 1, got " + quote_value(v));
   if (auto it = d.find("name"); it != d.end() && !it->is_null()) {
     if (!it->is_string()) bad_instance("name", std::string("expected a string, got ") + it->type_name());
     ci.name = it->get<std::string>();
   }
   const json& ex = need(d, "", "exits");
   if (!ex.is_array() || ex.empty()) bad_instance("exits", "expected a non-empty array of exit names");
+  if (ex.size() > kMaxExits)
+    bad_instance("exits", std::to_string(ex.size()) + " exits; at most " + std::to_string(kMaxExits) + " are read");
   for (std::size_t i = 0; i < ex.size(); ++i) {
     std::string nm = nonempty_string(ex[i], idx("exits", i));
     if (!ci.exit_of.emplace(nm, static_cast<int>(i)).second)
-      bad_instance(idx("exits", i), "duplicate exit name '" + nm + "'");
+      bad_instance(idx("exits", i), "duplicate exit name '" + quote(nm) + "'");
     ci.exits.push_back(nm);
   }
   ci.start = exit_ref(ci, need(d, "", "start"), "start");
@@ -161,7 +169,7 @@ COption read_option(const CInstance& ci, const json& o, const std::string& q, st
       std::string rp = idx(q + ".requires", j);
       std::string rn = nonempty_string((*r)[j], rp);
       auto f = ci.object_of.find(rn);
-      if (f == ci.object_of.end()) bad_instance(rp, "unknown object '" + rn + "'");
+      if (f == ci.object_of.end()) bad_instance(rp, "unknown object '" + quote(rn) + "'");
       if (f->second == static_cast<int>(k)) bad_instance(rp, "an object cannot require itself");
       co.req.push_back(f->second);
     }
@@ -178,7 +186,7 @@ void read_objects(const json& d, CInstance& ci) {
     if (!objs[k].is_object()) bad_instance(p, "expected a JSON object");
     std::string nm = nonempty_string(need(objs[k], p, "name"), p + ".name");
     if (!ci.object_of.emplace(nm, static_cast<int>(k)).second)
-      bad_instance(p + ".name", "duplicate object name '" + nm + "'");
+      bad_instance(p + ".name", "duplicate object name '" + quote(nm) + "'");
     ci.objects.push_back(nm);
   }
   ci.options.resize(objs.size());
@@ -199,25 +207,31 @@ CInstance read_instance_doc(const json& d) {
 }
 
 // Availability only grows as objects go, so a plan exists iff repeatedly
-// removing any removable object eventually removes them all.
+// removing any removable object eventually removes them all. Worklist form,
+// linear in the number of requirements: each option counts its required
+// objects still present, and an object goes when one of its options reaches
+// zero.
 bool feasible(const CInstance& ci) {
   const std::size_t n = ci.objects.size();
+  std::vector<std::vector<std::pair<int, int>>> needed_by(n);  // object r -> (object k, option i) requiring r
+  std::vector<std::vector<std::size_t>> missing(n);
+  std::vector<int> ready;
   std::vector<char> gone(n, 0);
-  std::size_t count = 0;
-  for (bool progress = true; progress && count < n;) {
-    progress = false;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (gone[k]) continue;
-      for (const auto& o : ci.options[k]) {
-        bool ok = std::all_of(o.req.begin(), o.req.end(), [&](int r) { return gone[r] != 0; });
-        if (ok) {
-          gone[k] = 1;
-          ++count;
-          progress = true;
-          break;
-        }
-      }
+  for (std::size_t k = 0; k < n; ++k) {
+    missing[k].resize(ci.options[k].size());
+    for (std::size_t i = 0; i < ci.options[k].size(); ++i) {
+      missing[k][i] = ci.options[k][i].req.size();
+      for (int r : ci.options[k][i].req) needed_by[r].emplace_back(static_cast<int>(k), static_cast<int>(i));
+      if (missing[k][i] == 0 && !gone[k]) gone[k] = 1, ready.push_back(static_cast<int>(k));
     }
+  }
+  std::size_t count = 0;
+  while (!ready.empty()) {
+    const int r = ready.back();
+    ready.pop_back();
+    ++count;
+    for (auto [k, i] : needed_by[r])
+      if (--missing[k][i] == 0 && !gone[k]) gone[k] = 1, ready.push_back(k);
   }
   return count == n;
 }
@@ -240,16 +254,16 @@ std::string read_status(const json& p) {
   if (!p.is_object()) bad_plan("", std::string("expected a JSON object, got ") + p.type_name());
   auto f = p.find("format");
   if (f == p.end()) bad_plan("", "missing required field 'format'");
-  if (*f != json("crp-plan")) bad_plan("format", "expected \"crp-plan\", got " + f->dump());
+  if (*f != json("crp-plan")) bad_plan("format", "expected \"crp-plan\", got " + quote_value(*f));
   auto v = p.find("version");
   if (v == p.end()) bad_plan("", "missing required field 'version'");
-  if (!v->is_number_integer() || v->get<long long>() != 1) bad_plan("version", "expected 1, got " + v->dump());
+  if (!v->is_number_integer() || v->get<long long>() != 1) bad_plan("version", "expected 1, got " + quote_value(*v));
   auto st = p.find("status");
   if (st == p.end()) bad_plan("", "missing required field 'status'");
   if (!st->is_string()) bad_plan("status", std::string("expected a string, got ") + st->type_name());
   const std::string status = st->get<std::string>();
   if (status != "optimal" && status != "feasible" && status != "infeasible" && status != "unknown")
-    bad_plan("status", "expected optimal, feasible, infeasible or unknown, got \"" + status + "\"");
+    bad_plan("status", "expected optimal, feasible, infeasible or unknown, got \"" + quote(status) + "\"");
   return status;
 }
 
@@ -284,26 +298,27 @@ void replay_step(const CInstance& ci, const json& s, std::size_t i, State& state
   if (!jc.is_number() || !std::isfinite(jc.get<double>())) bad_plan(sp_i + ".cost", "expected a finite number");
 
   const std::string on = jo.get<std::string>();
+  const std::string on_q = quote(on);
   auto ok = ci.object_of.find(on);
-  if (ok == ci.object_of.end()) throw Invalid{sp_i + ": unknown object '" + on + "'"};
+  if (ok == ci.object_of.end()) throw Invalid{sp_i + ": unknown object '" + on_q + "'"};
   const int k = ok->second;
   if (state.removed_at[k] >= 0)
-    throw Invalid{sp_i + ": object '" + on + "' was already removed at steps[" + std::to_string(state.removed_at[k]) + "]"};
+    throw Invalid{sp_i + ": object '" + on_q + "' was already removed at steps[" + std::to_string(state.removed_at[k]) + "]"};
   const long long oi = jopt.get<long long>();
   const auto& opts = ci.options[k];
   if (oi < 0 || oi >= static_cast<long long>(opts.size()))
-    throw Invalid{sp_i + ": option " + std::to_string(oi) + " out of range (object '" + on + "' has " +
+    throw Invalid{sp_i + ": option " + std::to_string(oi) + " out of range (object '" + on_q + "' has " +
                   std::to_string(opts.size()) + " options)"};
   const COption& o = opts[oi];
   if (jen.get<std::string>() != ci.exits[o.enter])
-    throw Invalid{sp_i + ": enter '" + jen.get<std::string>() + "' but option " + std::to_string(oi) +
-                  " of '" + on + "' enters at '" + ci.exits[o.enter] + "'"};
+    throw Invalid{sp_i + ": enter '" + quote(jen.get<std::string>()) + "' but option " + std::to_string(oi) +
+                  " of '" + on_q + "' enters at '" + ci.exits[o.enter] + "'"};
   if (jle.get<std::string>() != ci.exits[o.leave])
-    throw Invalid{sp_i + ": leave '" + jle.get<std::string>() + "' but option " + std::to_string(oi) +
-                  " of '" + on + "' leaves at '" + ci.exits[o.leave] + "'"};
+    throw Invalid{sp_i + ": leave '" + quote(jle.get<std::string>()) + "' but option " + std::to_string(oi) +
+                  " of '" + on_q + "' leaves at '" + ci.exits[o.leave] + "'"};
   for (int r : o.req)
     if (state.removed_at[r] < 0)
-      throw Invalid{sp_i + ": option " + std::to_string(oi) + " of '" + on + "' requires '" + ci.objects[r] +
+      throw Invalid{sp_i + ": option " + std::to_string(oi) + " of '" + on_q + "' requires '" + quote(ci.objects[r]) +
                     "', which is not yet removed"};
   const double c = ci.travel[state.exit][o.enter] + o.cost;
   const double claimed = jc.get<double>();
@@ -322,7 +337,7 @@ double replay(const CInstance& ci, const json& p, std::string& status_out) {
     if (!in->is_string()) bad_plan("instance", std::string("expected a string, got ") + in->type_name());
     std::string nm = in->get<std::string>();
     if (!nm.empty() && !ci.name.empty() && nm != ci.name)
-      throw Invalid{"the plan is for instance '" + nm + "' but the instance file is named '" + ci.name + "'"};
+      throw Invalid{"the plan is for instance '" + quote(nm) + "' but the instance file is named '" + quote(ci.name) + "'"};
   }
   const json* cost = optional_number(p, "cost");
   const json* lb = optional_number(p, "lower_bound");
@@ -347,7 +362,7 @@ double replay(const CInstance& ci, const json& p, std::string& status_out) {
   for (std::size_t i = 0; i < sp->size(); ++i) replay_step(ci, (*sp)[i], i, state);
   const double total = state.total;
   for (std::size_t k = 0; k < ci.objects.size(); ++k)
-    if (state.removed_at[k] < 0) throw Invalid{"object '" + ci.objects[k] + "' is never removed"};
+    if (state.removed_at[k] < 0) throw Invalid{"object '" + quote(ci.objects[k]) + "' is never removed"};
   const double claimed_total = cost->get<double>();
   if (!close(total, claimed_total))
     throw Invalid{"total cost " + fmt_num(claimed_total) + " but the steps sum to " + fmt_num(total)};
@@ -356,22 +371,18 @@ double replay(const CInstance& ci, const json& p, std::string& status_out) {
   return total;
 }
 
+// The JSON text of one file, through crp_common's nesting guard (checked
+// while parsing, before the document is built). A syntax error, a number
+// that overflows a double (1e309; JSON has no NaN) or too deep a document is
+// malformed input, quoted by a short prefix only.
 json parse_json(const std::string& text, const char* which) {
   try {
-    return json::parse(text);
-  } catch (const json::exception& e) {  // parse errors and number overflow (e.g. 1e999)
-    throw Malformed{std::string(which) + ": not valid JSON: " + e.what()};
+    return input::parse_json(text, "");
+  } catch (const InputError& e) {  // nesting deeper than input::kMaxJsonDepth
+    throw Malformed{std::string(which) + ": " + e.what()};
+  } catch (const json::exception& e) {  // parse errors and number overflow (e.g. 1e309)
+    throw Malformed{std::string(which) + ": not valid JSON: " + input::short_what(e.what())};
   }
-}
-
-bool read_file(const std::string& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return false;
-  out = ss.str();
-  return true;
 }
 
 }  // namespace
@@ -390,7 +401,7 @@ Verdict check_plan_text(const std::string& instance_json, const std::string& pla
     v.message = e.why;
   } catch (const json::exception& e) {  // defensive: a JSON access we did not foresee
     v.readable = false;
-    v.message = std::string("malformed input: ") + e.what();
+    v.message = std::string("malformed input: ") + input::short_what(e.what());
   }
   return v;
 }
@@ -399,12 +410,11 @@ Verdict check_plan_files(const std::string& instance_path, const std::string& pl
   std::string a, b;
   Verdict v;
   v.readable = false;
-  if (!read_file(instance_path, a)) {
-    v.message = instance_path + ": cannot read file";
-    return v;
-  }
-  if (!read_file(plan_path, b)) {
-    v.message = plan_path + ": cannot read file";
+  try {  // regular files only, at most input::kMaxFileBytes (docs/formats.md, "Input limits")
+    a = input::read_file(instance_path);
+    b = input::read_file(plan_path);
+  } catch (const InputError& e) {
+    v.message = e.what();
     return v;
   }
   v = check_plan_text(a, b);

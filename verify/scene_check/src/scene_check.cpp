@@ -6,6 +6,7 @@
 // costs travel*(robot exit, enter) + length(path_in) + length(path_out), the
 // plan costs the sum of its steps.
 #include <crp/scene_check.hpp>
+#include <crp/input.hpp>  // crp_common: regular files, size and nesting limits, short quotes
 
 #include "scene_geom.hpp"
 #include "scene_model.hpp"
@@ -17,7 +18,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <numbers>
 #include <sstream>
@@ -163,13 +163,13 @@ void check_fingers(const SScene& s, const std::vector<bool>& removed, const Step
     if (dist_point_boundary(st.contacts[f], fp) > tol) throw StepFail{nm + " does not touch its contact " + fmt(st.contacts[f])};
     if (!polygon_inside(fp, s.workspace, tol)) throw StepFail{nm + " is not inside the workspace"};
     const double min_overlap = 1e-7 * farea;
-    if (overlap_area(fp, ob.shape) > min_overlap) throw StepFail{nm + " overlaps the grasped object '" + ob.name + "'"};
+    if (overlap_area(fp, ob.shape) > min_overlap) throw StepFail{nm + " overlaps the grasped object '" + input::quote(ob.name) + "'"};
     for (std::size_t i = 0; i < s.obstacles.size(); ++i)
       if (overlap_area(fp, s.obstacles[i]) > min_overlap) throw StepFail{nm + " overlaps obstacles[" + std::to_string(i) + "]"};
     for (std::size_t j = 0; j < s.objects.size(); ++j) {
       if (static_cast<int>(j) == st.k || removed[j] || s.objects[j].level < ob.level) continue;
       if (overlap_area(fp, s.objects[j].shape) > min_overlap)
-        throw StepFail{nm + " overlaps object '" + s.objects[j].name + "' (not removed, level " +
+        throw StepFail{nm + " overlaps object '" + input::quote(s.objects[j].name) + "' (not removed, level " +
                        std::to_string(s.objects[j].level) + " >= " + std::to_string(ob.level) + ")"};
     }
   }
@@ -182,7 +182,7 @@ void check_uncovered(const SScene& s, const std::vector<bool>& removed, const St
   for (std::size_t j = 0; j < s.objects.size(); ++j) {
     if (static_cast<int>(j) == st.k || removed[j] || s.objects[j].level <= ob.level) continue;
     if (overlap_area(s.objects[j].shape, ob.shape) > 1e-7 * oarea)
-      throw StepFail{"object '" + s.objects[j].name + "' (level " + std::to_string(s.objects[j].level) +
+      throw StepFail{"object '" + input::quote(s.objects[j].name) + "' (level " + std::to_string(s.objects[j].level) +
                      ", not removed) lies on top of it"};
   }
 }
@@ -229,19 +229,19 @@ StepInput read_step(const SScene& s, const json& js, const std::string& p) {
   const std::string obj = text("object");
   for (std::size_t i = 0; i < s.objects.size(); ++i)
     if (s.objects[i].name == obj) st.k = static_cast<int>(i);
-  if (st.k < 0) throw StepFail{"unknown object '" + obj + "'"};
+  if (st.k < 0) throw StepFail{"unknown object '" + input::quote(obj) + "'"};
   const std::string en = text("enter"), le = text("leave");
   st.enter = exit_id(s, en);
   st.leave = exit_id(s, le);
-  if (st.enter < 0) throw StepFail{"unknown exit '" + en + "'"};
-  if (st.leave < 0) throw StepFail{"unknown exit '" + le + "'"};
+  if (st.enter < 0) throw StepFail{"unknown exit '" + input::quote(en) + "'"};
+  if (st.leave < 0) throw StepFail{"unknown exit '" + input::quote(le) + "'"};
   const json& c = field("cost");
   if (!c.is_number() || !std::isfinite(c.get<double>())) unreadable(p + ".cost", "must be a finite number");
   st.cost = c.get<double>();
   if (auto it = js.find("option"); it != js.end()) {
     const long long E = static_cast<long long>(s.exits.size());
     if (!it->is_number_integer() || it->get<long long>() != st.enter * E + st.leave)
-      throw StepFail{"option " + it->dump() + " is not enter x exits + leave = " + std::to_string(st.enter * E + st.leave)};
+      throw StepFail{"option " + input::quote_value(*it) + " is not enter x exits + leave = " + std::to_string(st.enter * E + st.leave)};
   }
   if (!js.contains("grasp") || !js.contains("base") || !js.contains("path_in") || !js.contains("path_out"))
     throw StepFail{"step carries no grasp/base/path_in/path_out (not a scene plan step)"};
@@ -270,16 +270,19 @@ struct Inputs {
 Inputs read_inputs(const std::string& scene_text, const std::string& plan_text, const Options& opt) {
   json sdoc;
   Inputs in;
-  try {
-    sdoc = json::parse(scene_text);
-  } catch (const json::parse_error& e) {
-    throw Unreadable{std::string("scene: not valid JSON: ") + e.what()};
-  }
-  try {
-    in.plan = json::parse(plan_text);
-  } catch (const json::parse_error& e) {
-    throw Unreadable{std::string("plan: not valid JSON: ") + e.what()};
-  }
+  // crp_common's nesting guard (checked while parsing); a syntax error or a
+  // number that overflows a double (1e309) is quoted by a short prefix.
+  auto parse = [](const std::string& text, const char* which) {
+    try {
+      return input::parse_json(text, "");
+    } catch (const InputError& e) {
+      throw Unreadable{std::string(which) + ": " + e.what()};
+    } catch (const json::exception& e) {
+      throw Unreadable{std::string(which) + ": not valid JSON: " + input::short_what(e.what())};
+    }
+  };
+  sdoc = parse(scene_text, "scene");
+  in.plan = parse(plan_text, "plan");
   try {
     in.scene = read_scene_json(sdoc);
   } catch (const InputError& e) {
@@ -300,7 +303,7 @@ bool read_plan_header(const json& pdoc, const SScene& s, Report& rep) {
   if (!pdoc.contains("status") || !pdoc["status"].is_string()) unreadable("status", "missing or not a string");
   const std::string status = pdoc["status"].get<std::string>();
   if (status != "optimal" && status != "feasible" && status != "infeasible" && status != "unknown")
-    unreadable("status", "must be one of optimal, feasible, infeasible, unknown; got '" + status + "'");
+    unreadable("status", "must be one of optimal, feasible, infeasible, unknown; got '" + input::quote(status) + "'");
   rep.status = status;
   if (pdoc.contains("instance") && !pdoc["instance"].is_string()) unreadable("instance", "must be a string");
   const bool solved = status == "optimal" || status == "feasible";
@@ -310,16 +313,16 @@ bool read_plan_header(const json& pdoc, const SScene& s, Report& rep) {
     // instance's name into scene plans, so names are not compared there.)
     const std::string named = pdoc.value("instance", std::string());
     if (!named.empty() && !s.name.empty() && named != s.name)
-      rep.message = "plan names instance '" + named + "', the scene is '" + s.name + "'";
-    else if (solved) rep.message = "plan has status '" + status + "' but no steps";
-    else if (pdoc.contains("cost")) rep.message = "plan has status '" + status + "' and a cost: cost goes with steps";
+      rep.message = "plan names instance '" + input::quote(named) + "', the scene is '" + input::quote(s.name) + "'";
+    else if (solved) rep.message = "plan has status '" + input::quote(status) + "' but no steps";
+    else if (pdoc.contains("cost")) rep.message = "plan has status '" + input::quote(status) + "' and a cost: cost goes with steps";
     else if (status == "infeasible")
       rep.unconfirmed_message = "the plan claims infeasible; the checker cannot prove infeasibility (it replays steps)";
     return false;  // status unknown, no steps, no cost: the plan claims nothing (valid)
   }
   if (!pdoc["steps"].is_array()) unreadable("steps", "must be an array");
   if (!solved) {
-    rep.message = "a plan with steps must have status optimal or feasible, not '" + status + "'";
+    rep.message = "a plan with steps must have status optimal or feasible, not '" + input::quote(status) + "'";
     return false;
   }
   if (!pdoc.contains("cost") || !pdoc["cost"].is_number()) unreadable("cost", "a plan with steps needs a numeric 'cost'");
@@ -365,7 +368,7 @@ struct Replay {
     if (rep.unconfirmed_message.empty()) rep.unconfirmed_message = where(row) + msg;
   }
   static std::string where(const StepRow& row) {
-    return "steps[" + std::to_string(row.index) + "] (object '" + row.object + "'): ";
+    return "steps[" + std::to_string(row.index) + "] (object '" + input::quote(row.object) + "'): ";
   }
 };
 
@@ -373,15 +376,15 @@ struct Replay {
 // claimed cost, in the state before the step. Throws StepFail.
 void check_step(const Replay& rp, const StepInput& st, const StepRow& row, const World& w) {
   const SScene& s = rp.s;
-  if (rp.removed[st.k]) throw StepFail{"object '" + row.object + "' was already removed"};
+  if (rp.removed[st.k]) throw StepFail{"object '" + input::quote(row.object) + "' was already removed"};
   check_contacts(s, st);
   check_fingers(s, rp.removed, st);
   check_uncovered(s, rp.removed, st);
   check_base(s, st, w, rp.r);
-  check_polyline(w, st.in, s.exits[st.enter].mid(), st.base, "path_in", "the midpoint of exit '" + row.enter + "'",
+  check_polyline(w, st.in, s.exits[st.enter].mid(), st.base, "path_in", "the midpoint of exit '" + input::quote(row.enter) + "'",
                  "the base", rp.r, rp.tol);
   check_polyline(w, st.out, st.base, s.exits[st.leave].mid(), "path_out", "the base",
-                 "the midpoint of exit '" + row.leave + "'", rp.r, rp.tol);
+                 "the midpoint of exit '" + input::quote(row.leave) + "'", rp.r, rp.tol);
   if (std::abs(row.claimed_paths - row.replay_length) > kCostRel * std::max(1.0, std::abs(st.cost)))
     throw StepFail{"cost " + num(st.cost) + " is not travel " + num(row.travel) + " + path length " +
                    num(row.replay_length) + " = " + num(row.travel + row.replay_length)};
@@ -527,7 +530,7 @@ void check_totals(const Replay& rp, const json& pdoc) {
   if (rep.message.empty()) {
     for (std::size_t k = 0; k < s.objects.size(); ++k)
       if (!rp.removed[k]) {
-        rep.message = "object '" + s.objects[k].name + "' is never removed";
+        rep.message = "object '" + input::quote(s.objects[k].name) + "' is never removed";
         break;
       }
   }
@@ -597,32 +600,23 @@ Report check(const std::string& scene_json, const std::string& plan_json, const 
     rep.seed = opt.seed;
     rep.readable = false;
     rep.ok = false;
-    rep.message = std::string("malformed scene or plan: ") + e.what();
+    rep.message = std::string("malformed scene or plan: ") + input::short_what(e.what());
   }
   rep.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
 }
 
 Report check_files(const std::string& scene_path, const std::string& plan_path, const Options& opt) {
-  auto slurp = [](const std::string& path, std::string& out) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::stringstream ss;
-    ss << in.rdbuf();
-    out = ss.str();
-    return true;
-  };
   std::string a, b;
   Report rep;
   rep.options = opt;
   rep.seed = opt.seed;
   rep.readable = false;
-  if (!slurp(scene_path, a)) {
-    rep.message = scene_path + ": cannot open file";
-    return rep;
-  }
-  if (!slurp(plan_path, b)) {
-    rep.message = plan_path + ": cannot open file";
+  try {  // regular files only, at most input::kMaxFileBytes (docs/formats.md, "Input limits")
+    a = input::read_file(scene_path);
+    b = input::read_file(plan_path);
+  } catch (const InputError& e) {
+    rep.message = e.what();
     return rep;
   }
   rep = check(a, b, opt);

@@ -6,10 +6,12 @@
 #include "scene_model.hpp"
 
 #include <crp/error.hpp>
+#include <crp/input.hpp>  // crp_common: short quotes of bad values
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <set>
 
 namespace crp::scene_check {
 
@@ -41,7 +43,7 @@ Poly piece_poly(const std::string& kind, P c, double cell, double angle_deg, con
   else if (kind == "Z") o = {{1, 0}, {3, 0}, {3, 1}, {2, 1}, {2, 2}, {0, 2}, {0, 1}, {1, 1}};
   else if (kind == "L") o = {{0, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {0, 1}};
   else if (kind == "J") o = {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {0, 2}};
-  else throw InputError(where + ": unknown piece kind '" + kind + "' (known: I, O, T, S, Z, L, J)");
+  else throw InputError(where + ": unknown piece kind '" + input::quote(kind) + "' (known: I, O, T, S, Z, L, J)");
   double x1 = 0, y1 = 0;
   for (P q : o) x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
   const double t = angle_deg * std::numbers::pi / 180.0;
@@ -51,6 +53,10 @@ Poly piece_poly(const std::string& kind, P c, double cell, double angle_deg, con
 }
 
 namespace {
+
+// At most this many exits (docs/scene.md, "Validation"): the travel matrix
+// has |E|^2 entries and its closure costs |E|^3.
+constexpr std::size_t kMaxExits = 1024;
 
 [[noreturn]] void bad(const std::string& path, const std::string& what) {
   throw InputError("scene: " + (path.empty() ? std::string("(document)") : path) + ": " + what);
@@ -126,8 +132,8 @@ void read_robot(const json& doc, SScene& s) {
   if (auto it = doc.find("planner"); it != doc.end()) {
     if (!it->is_object()) bad("planner", "must be an object");
     if (auto f = it->find("disc_sides"); f != it->end()) {
-      if (!f->is_number_integer() || f->get<long long>() < 3 || f->get<long long>() > 100000)
-        bad("planner.disc_sides", "must be an integer >= 3");
+      if (!f->is_number_integer() || f->get<long long>() < 4 || f->get<long long>() > 256)
+        bad("planner.disc_sides", "must be an integer in [4, 256]");
       s.disc_sides = static_cast<int>(f->get<long long>());
     }
     s.antipodal_tolerance_deg = opt_num(*it, "antipodal_tolerance", 5.0, "planner");
@@ -146,7 +152,10 @@ void read_exits(const json& doc, SScene& s) {
   const double on_tol = 1e-6 * s.scale;
   const json& ex = need(doc, "", "exits");
   if (!ex.is_array() || ex.empty()) bad("exits", "must be a non-empty array");
+  if (ex.size() > kMaxExits)
+    bad("exits", std::to_string(ex.size()) + " exits; at most " + std::to_string(kMaxExits) + " are read");
   const std::size_t nw = s.workspace.size();
+  std::set<std::string> names;
   for (std::size_t i = 0; i < ex.size(); ++i) {
     const std::string p = idx("exits", i);
     SExit e;
@@ -158,29 +167,30 @@ void read_exits(const json& doc, SScene& s) {
       if (dist_point_segment(e.a, u, v) <= on_tol && dist_point_segment(e.b, u, v) <= on_tol) e.edge = static_cast<int>(k);
     }
     if (e.edge < 0) bad(p, "exit is not a segment on one workspace edge");
-    for (const auto& o : s.exits)
-      if (o.name == e.name) bad(key(p, "name"), "duplicate exit name '" + e.name + "'");
+    if (!names.insert(e.name).second) bad(key(p, "name"), "duplicate exit name '" + input::quote(e.name) + "'");
     s.exits.push_back(e);
   }
   const std::string start = str(need(doc, "", "start"), "start");
   s.start = -1;
   for (std::size_t i = 0; i < s.exits.size(); ++i)
     if (s.exits[i].name == start) s.start = static_cast<int>(i);
-  if (s.start < 0) bad("start", "unknown exit '" + start + "'");
+  if (s.start < 0) bad("start", "unknown exit '" + input::quote(start) + "'");
 }
 
-// Walls: each workspace edge minus the openings on it.
+// Walls: each workspace edge minus the openings on it (exits bucketed by
+// edge first, so the work is linear in edges plus exits).
 void build_walls(SScene& s) {
   const std::size_t nw = s.workspace.size();
+  std::vector<std::vector<const SExit*>> on_edge(nw);
+  for (const auto& e : s.exits) on_edge[static_cast<std::size_t>(e.edge)].push_back(&e);
   for (std::size_t k = 0; k < nw; ++k) {
     P u = s.workspace[k], v = s.workspace[(k + 1) % nw];
     const double L = dist(u, v);
     std::vector<std::pair<double, double>> gaps;
-    for (const auto& e : s.exits)
-      if (e.edge == static_cast<int>(k)) {
-        double t0 = dot(e.a - u, v - u) / L, t1 = dot(e.b - u, v - u) / L;
-        gaps.emplace_back(std::min(t0, t1), std::max(t0, t1));
-      }
+    for (const SExit* e : on_edge[k]) {
+      double t0 = dot(e->a - u, v - u) / L, t1 = dot(e->b - u, v - u) / L;
+      gaps.emplace_back(std::min(t0, t1), std::max(t0, t1));
+    }
     std::sort(gaps.begin(), gaps.end());
     double from = 0;
     auto piece = [&](double t0, double t1) {
@@ -256,13 +266,13 @@ Poly read_shape(const json& o, const std::string& p) {
 void read_objects(const json& doc, SScene& s) {
   const json& objs = need(doc, "", "objects");
   if (!objs.is_array()) bad("objects", "must be an array");
+  std::set<std::string> names;
   for (std::size_t i = 0; i < objs.size(); ++i) {
     const std::string p = idx("objects", i);
     const json& o = objs[i];
     SObject so;
     so.name = str(need(o, p, "name"), key(p, "name"));
-    for (const auto& q : s.objects)
-      if (q.name == so.name) bad(key(p, "name"), "duplicate object name '" + so.name + "'");
+    if (!names.insert(so.name).second) bad(key(p, "name"), "duplicate object name '" + input::quote(so.name) + "'");
     if (auto it = o.find("level"); it != o.end()) {
       if (!it->is_number_integer()) bad(key(p, "level"), "must be an integer");
       so.level = static_cast<int>(it->get<long long>());
