@@ -8,6 +8,7 @@
 
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 
 namespace {
@@ -83,6 +84,9 @@ int main(int argc, char** argv) {
   } catch (const crp::InputError& e) {
     std::cerr << "crp: input error: " << e.what() << "\n";
     return crp::kExitInput;
+  } catch (const std::bad_alloc&) {  // outside a solver (those stop at memory-limit): reading, building, writing
+    std::cerr << "crp: out of memory (std::bad_alloc): the input is too large for this machine's memory\n";
+    return crp::kExitInternal;
   } catch (const std::exception& e) {
     std::cerr << "crp: internal error: " << e.what() << "\n";
     return crp::kExitInternal;

@@ -1,6 +1,9 @@
-// The output helper of cli/output.hpp: temp file + rename in the target's
-// directory (POSIX rename is atomic within one file system), every write,
-// flush and close checked.
+// The output helper of cli/output.hpp (docs/formats.md, "Outputs are
+// atomic"): temp file + rename in the target's directory (POSIX rename is
+// atomic within one file system) for a regular file or a new path; a
+// symbolic link is followed to its target, which is replaced in its own
+// directory while the link stays; a device or FIFO is written in place.
+// Every write, flush and close is checked.
 #include "output.hpp"
 
 #include <crp/error.hpp>
@@ -10,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <sys/stat.h>
 #include <system_error>
 #include <unistd.h>
 
@@ -24,17 +28,41 @@ namespace fs = std::filesystem;
 
 bool is_stdout(const std::string& path) { return path.empty() || path == "-"; }
 
-// True when `path` names something other than a regular file (a device, a
-// pipe): it is written in place, because it cannot be replaced by a rename.
-bool write_in_place(const std::string& path) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  return !ec && fs::exists(st) && !fs::is_regular_file(st);
+// Where a write to `path` lands. A symbolic link is followed along its
+// chain (a relative target is relative to the link's directory), so that the
+// file replaced is the link's target and the link itself is kept; a dangling
+// link names the new file it points to.
+struct Target {
+  std::string file;       // the path actually written or replaced
+  bool in_place = false;  // a device, FIFO or other non-regular file: opened and written as is
+  bool exists = false;    // a regular file already there (its permissions are kept)
+  mode_t mode = 0;
+};
+
+Target target_of(const std::string& path) {
+  fs::path p(path);
+  for (int hop = 0;; ++hop) {
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(p, ec))) break;
+    if (hop == 40) fail(path, "too many levels of symbolic links");
+    const fs::path to = fs::read_symlink(p, ec);
+    if (ec) fail(path, "cannot read symbolic link: " + ec.message());
+    p = to.is_absolute() ? to : p.parent_path() / to;
+  }
+  Target t;
+  t.file = p.string();
+  struct stat st {};
+  if (::stat(t.file.c_str(), &st) == 0) {
+    t.in_place = !S_ISREG(st.st_mode);
+    t.exists = S_ISREG(st.st_mode);
+    t.mode = st.st_mode & 07777;
+  }
+  return t;
 }
 
-// PATH's temporary sibling: same directory, same extension.
-std::string temp_for(const std::string& path) {
-  const fs::path p(path);
+// The target's temporary sibling: same directory, same extension.
+std::string temp_for(const Target& t) {
+  const fs::path p(t.file);
   const std::string name = p.stem().string() + ".tmp-crp-" + std::to_string(::getpid()) + p.extension().string();
   return (p.parent_path() / name).string();
 }
@@ -53,8 +81,11 @@ void put(const std::string& file, const std::string& path, const std::string& te
   fail(path, why);
 }
 
-void commit(const std::string& tmp, const std::string& path) {
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+// Renames the staged `tmp` onto the target (keeping an existing file's
+// permissions); errors name `path`, the name the user gave.
+void commit(const std::string& tmp, const Target& t, const std::string& path) {
+  if (t.exists) ::chmod(tmp.c_str(), t.mode);
+  if (std::rename(tmp.c_str(), t.file.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
     fail(path, "rename failed: " + why);
@@ -81,26 +112,33 @@ void write_output(const std::string& path, const std::string& text) {
     check_stdout();
     return;
   }
-  if (write_in_place(path)) return put(path, path, text, false);
-  const std::string tmp = temp_for(path);
+  const Target t = target_of(path);
+  if (t.in_place) return put(t.file, path, text, false);
+  const std::string tmp = temp_for(t);
   put(tmp, path, text, true);
-  commit(tmp, path);
+  commit(tmp, t, path);
 }
 
 void write_outputs(const std::vector<std::pair<std::string, std::string>>& files) {
-  std::vector<std::pair<std::string, std::string>> staged;  // (tmp, path)
+  struct Staged {
+    std::string tmp;  // "" for a target written in place
+    Target target;
+  };
+  std::vector<Staged> staged;
   auto discard = [&](std::size_t from) {
-    for (std::size_t j = from; j < staged.size(); ++j) std::remove(staged[j].first.c_str());
+    for (std::size_t j = from; j < staged.size(); ++j)
+      if (!staged[j].tmp.empty()) std::remove(staged[j].tmp.c_str());
   };
   try {
     for (const auto& [path, text] : files) {
       if (is_stdout(path)) throw UsageError("'-' (stdout) is not allowed for this output");
-      if (write_in_place(path)) {
-        staged.emplace_back("", path);
+      const Target t = target_of(path);
+      if (t.in_place) {
+        staged.push_back({"", t});
         continue;  // written in the commit loop below
       }
-      staged.emplace_back(temp_for(path), path);
-      put(staged.back().first, path, text, true);
+      staged.push_back({temp_for(t), t});
+      put(staged.back().tmp, path, text, true);
     }
   } catch (...) {
     discard(0);
@@ -108,8 +146,9 @@ void write_outputs(const std::vector<std::pair<std::string, std::string>>& files
   }
   for (std::size_t i = 0; i < staged.size(); ++i) {
     try {
-      if (staged[i].first.empty()) put(staged[i].second, staged[i].second, files[i].second, false);
-      else commit(staged[i].first, staged[i].second);
+      const std::string& path = files[i].first;
+      if (staged[i].tmp.empty()) put(staged[i].target.file, path, files[i].second, false);
+      else commit(staged[i].tmp, staged[i].target, path);
     } catch (...) {
       discard(i + 1);
       throw;
@@ -119,8 +158,9 @@ void write_outputs(const std::vector<std::pair<std::string, std::string>>& files
 
 void write_rendered(const std::string& path, const std::function<void(const std::string& tmp)>& render) {
   if (is_stdout(path)) throw UsageError("'-' (stdout) is not allowed for a drawing; give a file name");
-  if (write_in_place(path)) return render(path);
-  const std::string tmp = temp_for(path);
+  const Target t = target_of(path);
+  if (t.in_place) return render(t.file);
+  const std::string tmp = temp_for(t);
   try {
     render(tmp);
   } catch (...) {
@@ -129,7 +169,7 @@ void write_rendered(const std::string& path, const std::function<void(const std:
   }
   std::error_code ec;
   if (!fs::exists(tmp, ec)) fail(path, "the renderer wrote nothing");
-  commit(tmp, path);
+  commit(tmp, t, path);
 }
 
 }  // namespace crp::cli

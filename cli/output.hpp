@@ -1,11 +1,12 @@
 // The one way the `crp` binary writes files (docs/formats.md, "Outputs are
 // atomic"): "-" means stdout; a regular file or a new path is written to a
 // temporary file in the same directory and renamed into place, so a failed
-// run leaves an existing file unchanged and no new one; anything else (a
-// device such as /dev/null, a pipe) is written in place. Every write and the
-// final flush and close are checked: a failure throws crp::InputError
-// ("PATH: cannot write output file (reason)"), which main.cpp maps to
-// kExitInput.
+// run leaves an existing file unchanged and no new one; a symbolic link is
+// followed to its target, which is replaced that way in its own directory
+// (the link is kept); anything else (a device such as /dev/null, a FIFO) is
+// written in place. Every write and the final flush and close are checked: a
+// failure throws crp::InputError ("PATH: cannot write output file
+// (reason)"), which main.cpp maps to kExitInput.
 #pragma once
 #include <functional>
 #include <string>

@@ -2,8 +2,10 @@
 // docs/formats.md "Outputs are atomic"; cli/output.hpp, cli/main.cpp):
 // `--version`, an unknown command named in one line, `-` for stdout, atomic
 // replacement of an existing file, unwritable paths and write errors (full
-// device) giving kExitInput with no file left behind, and the ordered
-// command table of `--help`. The binary runs as a process (CRP_BIN).
+// device) giving kExitInput with no file left behind, the ordered command
+// table of `--help`, symbolic links followed to their targets (the link kept),
+// devices and FIFOs written in place, and a full stdout failing every
+// command that prints. The binary runs as a process (CRP_BIN).
 #include <crp/error.hpp>
 
 #include <catch2/catch.hpp>
@@ -13,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -199,4 +202,109 @@ TEST_CASE("the exit codes are the documented numbers") {
   // 10 and 20 from the binary (SAT-competition convention of crp mpsat solve).
   CHECK(run_crp("mpsat solve " + q(data("fig4.cnf"))).code == crp::kExitSat);
   CHECK(run_crp("mpsat solve " + q(data("unsat_units.cnf"))).code == crp::kExitUnsat);
+}
+
+TEST_CASE("an output through a symbolic link replaces the target in its own directory and keeps the link") {
+  const std::string dir = own_dir("symlink"), elsewhere = own_dir("symlink_target");
+  const std::string target = elsewhere + "/real.json", link = dir + "/link.json";
+  write(target, "OLD");
+  ::chmod(target.c_str(), 0640);
+  fs::remove(link);
+  fs::create_symlink(target, link);
+  Run r = run_crp("solve " + q(data("fig-example.json")) + " --solver dp -o " + q(link));
+  REQUIRE(r.code == crp::kExitOk);
+  CHECK(fs::is_symlink(fs::symlink_status(link)));  // still a link ...
+  CHECK(fs::read_symlink(link) == target);          // ... to the same file
+  CHECK(nlohmann::json::parse(slurp(target))["cost"] == 8.5);
+  struct stat st {};
+  REQUIRE(::stat(target.c_str(), &st) == 0);
+  CHECK((st.st_mode & 0777) == 0640);  // the replaced file keeps its permissions
+  CHECK(leftovers(dir) == 0);
+  CHECK(leftovers(elsewhere) == 0);
+  // A relative, dangling link: the file it names is created next to the link.
+  const std::string rel = dir + "/rel.json";
+  fs::remove(rel);
+  fs::remove(dir + "/new.json");
+  fs::create_symlink("new.json", rel);
+  r = run_crp("gen abstract --objects 3 -o " + q(rel));
+  REQUIRE(r.code == crp::kExitOk);
+  CHECK(fs::is_symlink(fs::symlink_status(rel)));
+  CHECK(nlohmann::json::parse(slurp(dir + "/new.json"))["format"] == "crp-abstract");
+  // A failed run leaves the target as it was.
+  write(target, "OLD");
+  const std::string bad = dir + "/bad.json";
+  write(bad, "{");
+  r = run_crp("solve " + q(bad) + " -o " + q(link));
+  CHECK(r.code == crp::kExitInput);
+  CHECK(slurp(target) == "OLD");
+  CHECK(fs::is_symlink(fs::symlink_status(link)));
+}
+
+TEST_CASE("an output to /dev/null or a FIFO is written in place: exit 0, the device stays a device") {
+  Run r = run_crp("solve " + q(data("fig-example.json")) + " -o /dev/null");
+  CHECK(r.code == crp::kExitOk);
+  r = run_crp("export pddl " + q(data("fig-example.json")) + " /dev/null /dev/null");
+  CHECK(r.code == crp::kExitOk);
+  struct stat st {};
+  REQUIRE(::stat("/dev/null", &st) == 0);
+  CHECK(S_ISCHR(st.st_mode));
+
+  const std::string dir = own_dir("fifo");
+  const std::string fifo = dir + "/plan.fifo", got = dir + "/got.json";
+  fs::remove(fifo);
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  // A reader in the background (cat), the writer in the foreground.
+  const std::string cmd = "cat " + q(fifo) + " > " + q(got) + " & " + q(CRP_BIN) + " solve " +
+                          q(data("fig-example.json")) + " --solver dp -o " + q(fifo) + "; rc=$?; wait; exit $rc";
+  const int status = std::system(cmd.c_str());  // run by sh
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(nlohmann::json::parse(slurp(got))["cost"] == 8.5);
+  REQUIRE(::lstat(fifo.c_str(), &st) == 0);
+  CHECK(S_ISFIFO(st.st_mode));
+  CHECK(leftovers(dir) == 0);
+}
+
+TEST_CASE("every command that prints exits 3 on a full stdout (/dev/full), with one message naming it") {
+  if (!fs::exists("/dev/full")) {
+    WARN("no /dev/full: skipped");
+    return;
+  }
+  const std::string dir = own_dir("full");
+  const std::string plan = dir + "/plan.json", mini = dir + "/mini.txt";
+  REQUIRE(run_crp("solve " + q(data("fig-example.json")) + " --solver dp -o " + q(plan)).code == crp::kExitOk);
+  write(mini, "30\n1\n4\n100 100\n100 130\n245 130\n245 100\n4\n0 0\n0 1000\n1000 1000\n1000 0\n");
+  const std::string cnf = q(data("fig4.cnf"));
+  const std::vector<std::string> commands = {
+      "solve " + q(data("fig-example.json")),
+      "check " + q(data("fig-example.json")) + " " + q(plan),
+      "solvers",
+      "export pddl " + q(data("fig-example.json")) + " " + q(dir + "/d.pddl") + " " + q(dir + "/p.pddl"),
+      "gen abstract --objects 3",
+      "mpsat check " + cnf,
+      "mpsat solve " + cnf,  // satisfiable: 10 with a working stdout, never with a failed one
+      "mpsat solve " + q(data("unsat_units.cnf")),
+      "mpsat gen --vars 3 --clauses 3 --seed 1",
+      "mpsat enum --max-vars 1 --max-clauses 1",
+      "reduce " + cnf + " --abstract -",
+      "reduce " + cnf + " --abstract " + q(dir + "/r.json"),  // its summary goes to stdout
+      "verify reduction --random 1 --vars-max 2 --clauses-max 2 --no-progress --counterexample-dir " + q(dir + "/cex"),
+      "bench --sizes 4 --seeds 1 --time-limit 5",
+      "scene gen --setting SRN --objects 3 --exits 1 --seed 1",
+      "scene import " + q(mini),
+      "scene info " + q(data("scene-example.json")),
+      "scene solve " + q(data("scene-example.json")) + " --solver greedy",
+      "scene bench --settings SRN --sizes 3 --seeds 1 --exits 1 --probes 1",
+  };
+  for (const std::string& cmd : commands) {
+    INFO(cmd);
+    Run ok = run_crp(cmd);
+    CHECK_FALSE(ok.out.empty());  // it does print
+    Run r = run_crp(cmd, "/dev/full");
+    CHECK(r.code == crp::kExitInput);
+    // The failure is the run's last word on stderr, one line.
+    const std::size_t last = r.err.rfind('\n', r.err.size() >= 2 ? r.err.size() - 2 : 0);
+    const std::string tail = r.err.substr(last == std::string::npos ? 0 : last + 1);
+    CHECK(tail == "crp: input error: <stdout>: cannot write output (write error)\n");
+  }
 }
