@@ -50,14 +50,15 @@ crp_test(test_sequencing sequencing
 crp_test(test_geometry geometry
   SOURCES geometry/test_clusters.cpp geometry/test_generate.cpp geometry/test_generate_large.cpp
           geometry/test_grasp_windows.cpp geometry/test_manifest_scenes.cpp geometry/test_oracle.cpp
-          geometry/test_oracle_stages.cpp geometry/test_paths.cpp geometry/test_scene.cpp geometry/test_voronoi.cpp
+          geometry/test_limits.cpp geometry/test_oracle_stages.cpp geometry/test_paths.cpp geometry/test_scene.cpp
+          geometry/test_voronoi.cpp
   LIBS crp_geometry)
 crp_test(test_geometry_cli geometry SOURCES geometry/test_cli_scene.cpp LIBS nlohmann_json::nlohmann_json CLI)
 
 crp_test(test_reduction reduction SOURCES reduction/reduce_test.cpp reduction/scene_test.cpp
   LIBS crp_reduction crp_mpsat crp_sequencing crp_sat crp_check CLI)
 
-crp_test(test_verify verify SOURCES verify/check_test.cpp verify/sat_test.cpp
+crp_test(test_verify verify SOURCES verify/check_test.cpp verify/differential_test.cpp verify/sat_test.cpp
   LIBS crp_check crp_sat crp_mpsat crp_sequencing)
 crp_test(test_verify_cli verify SOURCES verify/scene_check_test.cpp verify/verify_reduction_test.cpp
   verify/verify_geometric_test.cpp

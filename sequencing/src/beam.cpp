@@ -6,7 +6,8 @@
 // g + remaining bound (admissible: every remaining object costs at least its
 // cheapest bound). When the width holds every state of every layer nothing is
 // cut and this is the dynamic program of Eq. (2) layer by layer, hence exact
-// (docs/heuristics.md); it still never claims `optimal`.
+// (docs/heuristics.md); it still never claims `optimal`. Stopped by a limit,
+// it completes the best state of the last full layer greedily.
 #include "heuristic_common.hpp"
 #include "solvers.hpp"
 
@@ -72,6 +73,7 @@ class Beam {
   bool add_child(Layer& next, std::unordered_multimap<std::uint64_t, int>& index, const ObjectSet& s, int ex,
                  double g, double h, const Back& bk);
   Layer select(const Layer& next) const;
+  std::vector<Step> path_to(std::size_t i) const;
   std::vector<Step> best_plan() const;
   Result finish(Result r, Out out) const;
 
@@ -158,19 +160,25 @@ Layer Beam::select(const Layer& next) const {
   return kept;
 }
 
-// Every state of the last layer is complete; the cheapest (first in rank) is the plan.
-std::vector<Step> Beam::best_plan() const {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < cur_.size(); ++i)
-    if (cur_.g[i] < cur_.g[best]) best = i;
-  std::vector<Step> steps(n_);
-  int idx = static_cast<int>(best);
-  for (int layer = n_; layer >= 1; --layer) {
+// The steps that reach state `i` of the current layer, from the start.
+std::vector<Step> Beam::path_to(std::size_t i) const {
+  const int depth = static_cast<int>(history_.size()) - 1;
+  std::vector<Step> steps(static_cast<std::size_t>(depth));
+  int idx = static_cast<int>(i);
+  for (int layer = depth; layer >= 1; --layer) {
     const Back& bk = history_[layer][idx];
     steps[layer - 1] = bk.step;
     idx = bk.parent;
   }
   return steps;
+}
+
+// Every state of the last layer is complete; the cheapest is the plan.
+std::vector<Step> Beam::best_plan() const {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < cur_.size(); ++i)
+    if (cur_.g[i] < cur_.g[best]) best = i;
+  return path_to(best);
 }
 
 Result Beam::finish(Result r, Out out) const {
@@ -181,7 +189,9 @@ Result Beam::finish(Result r, Out out) const {
   }
   r.stored = peak_states_;
   r.peak_bytes = peak_bytes_;
-  if (out == Out::stopped) heur::set_unknown(r, budget_.reason());
+  // Stopped inside a layer: the best-ranked state of the last full layer
+  // (rank 0: smallest g + remaining bound), completed by the greedy rollout.
+  if (out == Out::stopped) heur::finish_with_rollout(p_, r, path_to(0), budget_.reason());
   else heur::set_plan(r, best_plan());
   return r;
 }

@@ -40,6 +40,13 @@ void set_infeasible(Result& r);
 // Stopped by a limit before a complete plan: status unknown, no steps.
 void set_unknown(Result& r, const std::string& reason);
 
+// Stopped by a limit: the plan so far (`prefix`, steps from the start) is
+// completed by the shared greedy rollout outside the budget (at most n more
+// steps, no search), so that a limit still returns a plan (docs/solvers.md,
+// "Limits and what they return"): status feasible with `reason` as the
+// stop_reason, or infeasible when the rollout meets a dead end (Prop. 1).
+void finish_with_rollout(const Problem& p, Result& r, std::vector<Step> prefix, const std::string& reason);
+
 // The common opening: the sum-of-cheapest bound as the proven lower bound,
 // and infeasible at once when some object can never be removed. Returns
 // false when `r` is already final.

@@ -125,7 +125,7 @@ Result run_lookahead(const Problem& p, const kit::LookaheadConfig& cfg, const Ru
     if (hz.out != Horizon::Out::ok) {
       r.expanded = budget.expanded();
       if (hz.out == Horizon::Out::dead_end) heur::set_infeasible(r);
-      else heur::set_unknown(r, budget.reason());
+      else heur::finish_with_rollout(p, r, std::move(steps), budget.reason());
       return r;
     }
     const heur::Candidate c = hz.level[0][hz.best_first];

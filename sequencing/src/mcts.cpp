@@ -231,8 +231,10 @@ Result Mcts::finish(Out out) {
   } else if (best_ < kInf) {
     heur::set_plan(r, best_steps_);
     if (out == Out::stopped) r.stop_reason = budget_.reason();
+  } else if (out == Out::stopped) {  // stopped before the first complete plan: the walk so far, completed
+    heur::finish_with_rollout(p_, r, steps_, budget_.reason());
   } else {
-    heur::set_unknown(r, out == Out::stopped ? budget_.reason() : "iteration-limit");
+    heur::set_unknown(r, "iteration-limit");
   }
   return r;
 }

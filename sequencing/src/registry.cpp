@@ -2,12 +2,14 @@
 // Each solver declares its parameters once (configs.hpp); that table drives
 // `crp solvers`, the parsing of `--solver name:k=v,...`, every range check
 // and the typed config the solver receives.
+#include "rollout.hpp"
 #include "solvers.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <new>
 #include <sstream>
 
 namespace crp {
@@ -97,10 +99,40 @@ SolverChoice parse_solver_spec(std::string_view spec) {
   return choice;
 }
 
+namespace {
+
+// An allocation the solver's tables could not get (std::bad_alloc) is a
+// memory limit the budget did not foresee (docs/solvers.md, "Limits and what
+// they return"): the tables are gone once the exception has unwound, and the
+// greedy rollout from the start, which holds one plan, gives the answer with
+// stop_reason memory-limit. Should the rollout itself run out, the exception
+// goes to the caller (the CLI reports it, docs/formats.md "Exit codes").
+Result out_of_memory(const Problem& p) {
+  Result r;
+  std::vector<Step> steps;
+  r.stop_reason = "memory-limit";
+  if (kit::greedy_rollout(p, ObjectSet(p.num_objects()), p.start(), steps) != kit::RolloutEnd::complete) {
+    r.status = Status::infeasible;  // a dead end proves that no plan exists (paper Prop. 1)
+    return r;
+  }
+  r.status = Status::feasible;
+  r.cost = 0.0;
+  for (const Step& s : steps) r.cost += s.cost;
+  r.steps = std::move(steps);
+  return r;
+}
+
+}  // namespace
+
 Result solve(const Problem& p, const SolverChoice& choice, const RunOptions& opt) {
   if (!choice.info) throw UsageError("no solver chosen");
   auto t0 = std::chrono::steady_clock::now();
-  Result r = choice.info->run(p, choice.params, opt);
+  Result r;
+  try {
+    r = choice.info->run(p, choice.params, opt);
+  } catch (const std::bad_alloc&) {
+    r = out_of_memory(p);
+  }
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

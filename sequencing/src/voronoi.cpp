@@ -11,6 +11,7 @@
 // The inner method runs through the registry on a restricted view of the
 // oracle, so any registered solver can serve (greedy, lookahead, astar).
 #include "configs.hpp"
+#include "rollout.hpp"
 #include "solvers.hpp"
 
 #include <algorithm>
@@ -215,6 +216,19 @@ Result run_voronoi(const Problem& p, const kit::VoronoiConfig& cfg, const RunOpt
     r.cost = best.cost;
     r.steps = std::move(best.steps);
     r.deferred = best.deferred;
+  } else if (!sh.stop_reason.empty()) {
+    // Stopped by a limit before any tour was complete: the greedy rollout
+    // from the start, outside the budget (docs/solvers.md, "Limits and what
+    // they return"); a dead end proves that no plan exists (Proposition 1).
+    std::vector<Step> steps;
+    if (kit::greedy_rollout(p, ObjectSet(p.num_objects()), p.start(), steps) == kit::RolloutEnd::complete) {
+      r.status = Status::feasible;
+      r.cost = 0.0;
+      for (const Step& s : steps) r.cost += s.cost;
+      r.steps = std::move(steps);
+    } else {
+      r.status = Status::infeasible;
+    }
   } else {
     // Without a limit, an inner method that finds no plan for the final
     // all-exit pass proves the instance infeasible (Proposition 1).

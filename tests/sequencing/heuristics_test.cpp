@@ -3,7 +3,8 @@
 // where the docs argue they are (full-horizon lookahead, a beam wide enough to
 // hold every state, mcts whose iterations enumerate the whole tree),
 // deterministic in the seed, infeasibility found by the dead-end rule
-// (paper Prop. 1), counted budgets honoured, and 300-object instances solved.
+// (paper Prop. 1), counted budgets honoured (a stopped run still returns a
+// plan, completed by the greedy rollout), and 300-object instances solved.
 #include <crp/solver.hpp>
 
 #include <catch2/catch.hpp>
@@ -270,21 +271,26 @@ TEST_CASE("heuristics report infeasible at a dead end (Prop. 1)") {
 TEST_CASE("counted expansion budgets are honoured") {
   Instance in = random_small(30, 3, 91);
   AbstractProblem p(in);
-  SECTION("too small for any plan: unknown, no steps") {
+  SECTION("too small for a plan of their own: completed by the greedy rollout, outside the budget") {
+    const Result g = run(p, "greedy");
     for (const auto& spec : kDefaults) {
       INFO(spec);
       Result r = run(p, spec, 1, 10);
-      CHECK(r.status == Status::unknown);
-      CHECK(r.steps.empty());
+      check_plan(p, r);
       CHECK(r.expanded <= 10);
       CHECK(r.stop_reason == "expansion-limit");
+      if (spec == "greedy") CHECK(r.cost == g.cost);  // its 10 steps, then the same rollout
     }
   }
   SECTION("greedy needs exactly n expansions") {
-    CHECK(run(p, "greedy", 1, 29).status == Status::unknown);
+    const Result cut = run(p, "greedy", 1, 29);
+    check_plan(p, cut);
+    CHECK(cut.stop_reason == "expansion-limit");
+    CHECK(cut.expanded == 29);
     Result r = run(p, "greedy", 1, 30);
     check_plan(p, r);
     CHECK(r.expanded == 30);
+    CHECK(r.stop_reason.empty());
   }
   SECTION("mcts stopped after its seed plans keeps the best plan found") {
     Result cut = run(p, "mcts:iterations=1000000", 1, 500);
@@ -301,9 +307,8 @@ TEST_CASE("beam honours the stored-state cap") {
   RunOptions opt;
   opt.limits.max_states = 100;
   Result r = solve(p, parse_solver_spec("beam:width=1000"), opt);
-  CHECK(r.status == Status::unknown);
+  check_plan(p, r);  // the best state of the last full layer, completed greedily
   CHECK(r.stop_reason == "state-limit");
-  CHECK(r.steps.empty());
   Result ok = solve(p, parse_solver_spec("beam:width=2"), opt);
   check_plan(p, ok);
 }

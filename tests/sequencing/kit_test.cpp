@@ -4,7 +4,11 @@
 // (counted limits only; the time limit 0 is met at the first clock read),
 // one greedy rollout behind `greedy` and the exact solvers' incumbent, the
 // word-level ObjectSet helpers the set tables use, and the typed
-// configurations whose defaults are the registry's declared defaults.
+// configurations whose defaults are the registry's declared defaults. At a
+// tiny budget (0, 1 or 3 expansions, time limit 0, one state) every solver
+// still returns a complete plan (completed by the rollout) or proves that
+// none exists, and an unforeseen std::bad_alloc ends a run at memory-limit
+// with the greedy plan.
 #include "../../sequencing/src/budget.hpp"  // white-box: the kit
 #include "../../sequencing/src/configs.hpp"
 #include "../../sequencing/src/rollout.hpp"
@@ -16,6 +20,7 @@
 #include "solve_helpers.hpp"
 
 #include <algorithm>
+#include <new>
 #include <string>
 
 using namespace crp;
@@ -244,4 +249,166 @@ TEST_CASE("a --solver spec reaches the typed config field by field") {
   CHECK(lc.k == 6);
   CHECK_FALSE(lc.estimate);
   CHECK(kit::read_config(kit::beam_params(), parse_solver_spec("beam:width=5").params).width == 5);
+}
+
+// --------------------------- plans at limits (docs/solvers.md, "Limits and what they return") ---
+
+namespace {
+
+// Forwards to an oracle, but its `throw_at`-th call of available() throws
+// std::bad_alloc once: an allocation the budget did not foresee.
+class ThrowsOnce final : public Problem {
+ public:
+  ThrowsOnce(const Problem& p, int throw_at) : p_(p), left_(throw_at) {}
+  int num_objects() const override { return p_.num_objects(); }
+  int num_exits() const override { return p_.num_exits(); }
+  int start() const override { return p_.start(); }
+  double travel(int from, int to) const override { return p_.travel(from, to); }
+  void available(const ObjectSet& removed, std::vector<Move>& out) const override {
+    if (--left_ == 0) throw std::bad_alloc();
+    p_.available(removed, out);
+  }
+  const std::vector<OptionBound>& bounds(int k) const override { return p_.bounds(k); }
+  std::vector<std::vector<int>> interactions() const override { return p_.interactions(); }
+  std::vector<int> exit_regions() const override { return p_.exit_regions(); }
+  std::string object_name(int k) const override { return p_.object_name(k); }
+  std::string exit_name(int e) const override { return p_.exit_name(e); }
+
+ private:
+  const Problem& p_;
+  mutable int left_;
+};
+
+}  // namespace
+
+TEST_CASE("at a tiny budget every registered solver returns a complete plan, never unknown") {
+  int runs = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    RandomSpec rs;
+    rs.objects = 3 + static_cast<int>(seed) * 2;  // 5 .. 15 objects
+    rs.exits = 1 + static_cast<int>(seed % 3);
+    rs.same_exit_prob = 0.3;
+    rs.seed = 7700 + seed;
+    const Instance in = random_instance(rs);
+    const AbstractProblem p(in);
+    const Result ref = solve_with(p, "dp", Limits{});
+    REQUIRE(ref.status == Status::optimal);
+    std::vector<Limits> tiny(5);
+    tiny[0].max_expansions = 0;
+    tiny[1].max_expansions = 1;
+    tiny[2].max_expansions = 3;
+    tiny[3].time_limit_s = 0.0;
+    tiny[4].max_states = 1;
+    for (const auto& info : solver_registry())
+      for (std::size_t c = 0; c < tiny.size(); ++c) {
+        INFO(info.name << " seed " << seed << " budget " << c);
+        const Result r = solve_with(p, info.name, tiny[c]);
+        CHECK((r.status == Status::feasible || r.status == Status::optimal));
+        // Met at the first check, unless the optimum was proved without a search.
+        if ((c == 0 || c == 3) && r.status != Status::optimal) CHECK_FALSE(r.stop_reason.empty());
+        check_sane(p, r, ref.cost);
+        ++runs;
+      }
+  }
+  CHECK(runs == 6 * 5 * static_cast<int>(solver_registry().size()));
+}
+
+TEST_CASE("beam:width=100000 stopped by a limit completes its best state greedily") {
+  RandomSpec rs = random_preset("hard");
+  rs.objects = 40;
+  rs.seed = 4;
+  const Instance in = random_instance(rs);
+  const AbstractProblem p(in);
+  const Result g = solve_with(p, "greedy", Limits{});
+  REQUIRE(g.status == Status::feasible);
+  for (std::uint64_t budget : {0, 1, 200, 5000}) {
+    INFO("expansions " << budget);
+    Limits lim;
+    lim.max_expansions = budget;
+    const Result r = solve_with(p, "beam:width=100000", lim);
+    CHECK(r.status == Status::feasible);
+    CHECK(r.stop_reason == "expansion-limit");
+    REQUIRE(static_cast<int>(r.steps.size()) == p.num_objects());
+    CHECK(close(plan_cost(p, r.steps), r.cost));
+    if (budget == 0) CHECK(r.cost == g.cost);  // stopped in layer 0: the greedy plan from the start
+  }
+  Limits now;
+  now.time_limit_s = 0.0;
+  const Result t = solve_with(p, "beam:width=100000", now);
+  CHECK(t.status == Status::feasible);
+  CHECK(t.stop_reason == "time-limit");
+  CHECK(t.cost == g.cost);
+}
+
+TEST_CASE("at a tiny budget an instance without a plan is proved infeasible by every solver") {
+  RandomSpec rs;
+  rs.objects = 12;
+  rs.exits = 2;
+  rs.allow_cycles = true;
+  rs.req_prob = 0.6;
+  Instance in;
+  for (rs.seed = 1;; ++rs.seed) {  // the first seed whose requirements leave no plan
+    in = random_instance(rs);
+    if (solve_with(AbstractProblem(in), "dp", Limits{}).status == Status::infeasible) break;
+    REQUIRE(rs.seed < 200);
+  }
+  const AbstractProblem p(in);
+  for (const auto& info : solver_registry())
+    for (std::uint64_t budget : {0, 1}) {
+      INFO(info.name << " seed " << rs.seed << " expansions " << budget);
+      Limits lim;
+      lim.max_expansions = budget;
+      const Result r = solve_with(p, info.name, lim);
+      CHECK(r.status == Status::infeasible);
+      CHECK(r.steps.empty());
+    }
+}
+
+TEST_CASE("std::bad_alloc inside a solver ends the run at memory-limit with the greedy plan") {
+  const Instance in = kit_instance();
+  const AbstractProblem p(in);
+  const Result g = solve_with(p, "greedy", Limits{});
+  for (const auto& info : solver_registry())
+    for (int at : {1, 4}) {
+      INFO(info.name << " throws at available() call " << at);
+      const ThrowsOnce t(p, at);
+      Result r;
+      REQUIRE_NOTHROW(r = solve_with(t, info.name, Limits{}));
+      CHECK(r.status == Status::feasible);
+      CHECK(r.stop_reason == "memory-limit");
+      REQUIRE(static_cast<int>(r.steps.size()) == p.num_objects());
+      CHECK(close(plan_cost(p, r.steps), r.cost));
+      // voronoi's inner runs stop this way, and its own tour goes on around them.
+      if (!info.scenes_only) CHECK(r.cost == g.cost);
+    }
+}
+
+TEST_CASE("the same seed gives byte-identical plans from every solver, time_s apart") {
+  RandomSpec rs = random_preset("hard");
+  rs.objects = 12;
+  rs.seed = 31;
+  const Instance in = random_instance(rs);
+  const AbstractProblem p(in);
+  const crp_test::WithRegions pr(p);
+  for (const auto& info : solver_registry()) {
+    // mcts draws from RunOptions::seed when its own `seed` parameter is 0 (the
+    // default), and from the parameter otherwise: both ways.
+    std::vector<std::string> specs{info.name};
+    if (info.name == "mcts") specs.push_back("mcts:seed=99,iterations=300,epsilon=0.5");
+    for (const std::string& spec : specs)
+      for (std::uint64_t seed : {1, 7}) {
+        INFO(spec << " seed " << seed);
+        RunOptions opt;
+        opt.seed = seed;
+        const SolverChoice c = parse_solver_spec(spec);
+        const Problem& q = info.scenes_only ? static_cast<const Problem&>(pr) : p;
+        nlohmann::json a = plan_to_json(q, in.name, c, opt, solve(q, c, opt));
+        nlohmann::json b = plan_to_json(q, in.name, c, opt, solve(q, c, opt));
+        REQUIRE(a.contains("time_s"));
+        a.erase("time_s");
+        b.erase("time_s");
+        CHECK(a.dump() == b.dump());
+        CHECK(a["seed"] == (spec == "mcts:seed=99,iterations=300,epsilon=0.5" ? 99 : seed));
+      }
+  }
 }
