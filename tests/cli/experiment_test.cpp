@@ -5,6 +5,8 @@
 // union of shards i/N is the unsharded sweep; merge rejects a malformed line
 // with exit 3 naming file and line; bad options exit 2. Rows are compared
 // without their timing and memory fields; no wall-clock thresholds.
+#include "process.hpp"
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -25,33 +27,13 @@ using nlohmann::json;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
+using crp::test::has;
+using crp::test::Run;
+using crp::test::slurp;
 
 std::string tmp(const std::string& name) { return std::string(CRP_TEST_TMP) + "/experiment_test_" + name; }
-std::string q(const std::string& path) { return "'" + path + "'"; }
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Run run_crp(const std::string& args) {
-  const std::string id = std::to_string(::getpid());
-  const std::string o = tmp("stdout-" + id + ".txt"), e = tmp("stderr-" + id + ".txt");
-  const int st = std::system((q(CRP_BIN) + " " + args + " >" + q(o) + " 2>" + q(e)).c_str());
-  Run r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.out = slurp(o);
-  r.err = slurp(e);
-  return r;
-}
-
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+std::string q(const std::string& path) { return crp::test::quoted(path); }
+Run run_crp(const std::string& args) { return crp::test::run_crp(args, "experiment_test"); }
 
 std::vector<json> rows_of(const std::string& path) {
   std::vector<json> out;

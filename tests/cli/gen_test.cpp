@@ -5,6 +5,8 @@
 // value exits 2 with one line naming the flag and leaves no output file.
 #include <crp/error.hpp>
 
+#include "process.hpp"
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -21,35 +23,13 @@ using nlohmann::json;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
+using crp::test::has;
+using crp::test::Run;
+using crp::test::slurp;
 
 std::string tmp(const std::string& name) { return std::string(CRP_TEST_TMP) + "/gen_test_" + name; }
-std::string q(const std::string& path) { return "'" + path + "'"; }
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// `crp ARGS`, stdout and stderr captured in files named by process id
-// (ctest runs the cases in parallel).
-Run run_crp(const std::string& args) {
-  const std::string id = std::to_string(::getpid());
-  const std::string o = tmp("stdout-" + id + ".txt"), e = tmp("stderr-" + id + ".txt");
-  const int st = std::system((q(CRP_BIN) + " " + args + " >" + q(o) + " 2>" + q(e)).c_str());
-  Run r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.out = slurp(o);
-  r.err = slurp(e);
-  return r;
-}
-
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+std::string q(const std::string& path) { return crp::test::quoted(path); }
+Run run_crp(const std::string& args) { return crp::test::run_crp(args, "gen_test"); }
 
 int lines(const std::string& s) {
   int n = 0;
