@@ -147,7 +147,7 @@ struct CheckArgs {
   std::string instance, plan;
   double tolerance = 0.05;          // scene checks only
   std::string rrt_iterations = "3000";
-  std::string rrt_max_iterations;   // default: 16 x --rrt-iterations
+  std::string rrt_max_iterations;   // default: 32 x --rrt-iterations
   std::string seed = "1";
   bool footprint = false;
   std::string report;
@@ -277,7 +277,7 @@ void add_check(CLI::App& root, int* exit_code) {
       ->capture_default_str();
   sub->add_option("--rrt-max-iterations", a->rrt_max_iterations,
                   "scene: cap of one attempt; a leg without a path retries with doubled iterations up to it "
-                  "(default 16 x --rrt-iterations)");
+                  "(default 32 x --rrt-iterations)");
   sub->add_option("--seed", a->seed, "scene: OMPL seed (stored in the report)")->capture_default_str();
   sub->add_flag("--footprint", a->footprint, "scene: also plan the rectangular robot.footprint in SE(2)");
   sub->add_option("--report", a->report, "scene: write the JSON report (every step, seed, options) here");

@@ -546,7 +546,7 @@ TEST_CASE("scene_check report: seed and options stored, same seed same numbers",
   CHECK(r["seed"] == 42);
   CHECK(r["verdict"] == "valid");
   CHECK(r["options"]["rrt_iterations"] == 1500);
-  CHECK(r["options"]["rrt_max_iterations"] == 16 * 1500);
+  CHECK(r["options"]["rrt_max_iterations"] == 32 * 1500);
   CHECK(r["steps"].size() == plan["steps"].size());
   CHECK(r["steps"][0].contains("rel_diff"));
   // Malformed inputs: unreadable, with the place named.

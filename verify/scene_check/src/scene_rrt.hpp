@@ -88,7 +88,7 @@ LegResult plan_rect(const World& w, gm::P from, gm::P to, double length, double 
 // attempt_seed(seed, k), until one finds a path or an attempt has used max.
 struct Budget {
   unsigned start = 3000;
-  unsigned max = 48000;
+  unsigned max = 96000;
   std::uint32_t seed = 1;  // the leg's seed (attempt 0 uses it as it is)
 };
 std::uint32_t attempt_seed(std::uint32_t leg_seed, unsigned attempt);

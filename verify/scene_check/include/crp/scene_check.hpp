@@ -25,11 +25,11 @@ const char* verdict_name(Verdict v);  // "valid" | "invalid" | "unconfirmed"
 struct Options {
   double tolerance = 0.05;          // unconfirmed when RRT* and the claim differ by more than this (relative)
   unsigned rrt_iterations = 3000;   // counted RRT* iterations of a leg's first attempt
-  unsigned rrt_max_iterations = 0;  // budget cap of one attempt (doubling from rrt_iterations); 0: 16 x rrt_iterations
+  unsigned rrt_max_iterations = 0;  // budget cap of one attempt (doubling from rrt_iterations); 0: 32 x rrt_iterations
   std::uint32_t seed = 1;           // OMPL seed (>= 1), stored in the report
   bool footprint = false;           // also plan the rectangular robot.footprint in SE(2)
   bool replan = true;               // false: replay and geometric checks only, no RRT*
-  unsigned max_iterations() const { return rrt_max_iterations ? rrt_max_iterations : 16 * rrt_iterations; }
+  unsigned max_iterations() const { return rrt_max_iterations ? rrt_max_iterations : 32 * rrt_iterations; }
 };
 
 // RRT* attempts of one leg (the growing budget, docs/replay-checker.md "Budget").
