@@ -81,6 +81,12 @@ TEST_CASE("NaN and Infinity cannot be written in JSON: literals, strings and ove
   auto m = error_of(big);
   CHECK(has(m, "objects[0].options[0].cost"));
   CHECK(has(m, "out of the range of a double"));
+  // A 5000-digit overflowing number is quoted by a short prefix only.
+  std::string huge = big;
+  huge.replace(huge.find("1e999"), 5, std::string(5000, '9') + "e999");
+  const std::string mh = error_of(huge);
+  CHECK(has(mh, "out of the range of a double"));
+  CHECK(mh.size() < 600);
   std::string big_travel = text;
   big_travel.replace(big_travel.find("[[0,5,5]"), 8, "[[0,-1e400,5]");
   CHECK(has(error_of(big_travel), "exit_travel[0][1]"));

@@ -257,10 +257,10 @@ Instance parse_instance_text(std::string_view text, std::string_view source) {
     if (!source.empty()) msg += std::string(source) + ": ";
     msg += (tracker.path_at_error.empty() ? std::string("(document)") : tracker.path_at_error) + ": ";
     if (e.id == 406)
-      msg += "not valid JSON: the number '" + tracker.token +
-             "' is out of the range of a double (numbers must be finite): " + e.what();
+      msg += "not valid JSON: the number '" + input::quote(tracker.token) +
+             "' is out of the range of a double (numbers must be finite): " + input::short_what(e.what());
     else
-      msg += std::string("not valid JSON: ") + e.what();
+      msg += std::string("not valid JSON: ") + input::short_what(e.what());
     throw InputError(msg);
   }
   return parse_instance(doc, source);
