@@ -176,6 +176,11 @@ class Layout {
   // round the bend into the hall's middle zone).
   double fold_local_half_trip() const { return 1.2 * Ytop_ + Hh_ + 70.0 * r_.n + 2000; }
   void widen_side_columns();
+  // A tab of a local move: near the middle, not a w1 handle, not the cap's outer one.
+  bool local_tab(const Tab& t) const {
+    const double u = std::fabs((t.x0 + t.x1) / 2);
+    return !t.outer && u < W_ / 2 && std::fabs(u - w1_) >= 2 * QC;
+  }
   std::vector<Tab> tabs_;
 
   // The reduced instance's pieces, indexed (index_pieces) and the rows of the
@@ -493,10 +498,8 @@ void Layout::clause_gadgets() {
 // at M is free; the threshold pays for the extra width (docs/reduction.md).
 void Layout::widen_side_columns() {
   double local = 0;
-  for (const Tab& t : tabs_) {
-    const double u = std::fabs((t.x0 + t.x1) / 2);
-    if (!t.outer && u < W_ / 2 && std::fabs(u - w1_) >= 2 * QC) local = std::max(local, trip_bound(0, t));
-  }
+  for (const Tab& t : tabs_)
+    if (local_tab(t)) local = std::max(local, trip_bound(0, t));
   local_trip_ = local;
   xW_ -= local / 2 + 100;
 }
@@ -635,10 +638,9 @@ void Layout::threshold(double S, SceneBuild& out) const {
       if (pred(*t)) best = std::max(best, trip_bound(exit, *t));
     return best;
   };
-  auto near_tab = [&](const Tab& t) { return std::fabs((t.x0 + t.x1) / 2) < W_ / 2 && !t.outer; };
   auto far_tab = [&](const Tab& t) { return std::fabs((t.x0 + t.x1) / 2) >= W_ / 2; };
   auto w1_tab = [&](const Tab& t) { return std::fabs(std::fabs((t.x0 + t.x1) / 2) - w1_) < 2 * QC; };
-  auto local_tab = [&](const Tab& t) { return near_tab(t) && !w1_tab(t); };
+  auto local_tab = [&](const Tab& t) { return this->local_tab(t); };
   double T = 0;
   for (int i = 1; i <= n; ++i) {
     const int g = r.green[i], o = r.orange[i];
