@@ -3,6 +3,7 @@
 # Depends on the data layer only.
 add_library(crp_sequencing STATIC
   src/astar.cpp
+  src/balance.cpp
   src/beam.cpp
   src/bound.cpp
   src/budget.cpp

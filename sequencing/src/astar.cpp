@@ -32,8 +32,10 @@ std::uint64_t closed_of(double g) { return std::bit_cast<std::uint64_t>(-g); }
 
 struct Entry {
   double f, g;
-  std::uint32_t set, exit;
+  std::uint32_t set, exit;  // exit: the exit index, plus kBalanced once the balance bound is in f
 };
+constexpr std::uint32_t kBalanced = 1u << 31;
+int exit_of(const Entry& en) { return static_cast<int>(en.exit & ~kBalanced); }
 // Heap order: least f first; ties: larger g (deeper), then lower ids.
 bool worse(const Entry& a, const Entry& b) {
   if (a.f != b.f) return a.f > b.f;
@@ -46,7 +48,10 @@ class Search {
  public:
   Search(const Problem& p, const kit::AstarConfig& cfg, const Limits& lim)
       : p_(p), cfg_(cfg), budget_(lim, 256), n_(p.num_objects()), E_(p.num_exits()),
-        bounds_(p, cfg.bound, cfg.ascent), nodes_(n_, E_), cur_(n_), next_(n_) {}
+        bounds_(p, cfg.bound, cfg.ascent), nodes_(n_, E_), cur_(n_), next_(n_) {
+    balance_on_ = cfg.balance && E_ >= 2 && E_ <= exact::kMaxBoundExits;
+    if (balance_on_) balance_ = exact::BalanceBound(p);
+  }
 
   Result run();
 
@@ -60,19 +65,24 @@ class Search {
   // doubling) within the memory cap; otherwise the search stops and the
   // state's f stays in the answer's lower bound.
   bool room_for(double f) {
-    const std::uint64_t heap_growth = heap_.size() == heap_.capacity() ? 2 * heap_.capacity() * sizeof(Entry) : 0;
+    const std::uint64_t heap_growth = heap_.size() == heap_.capacity() ? next_heap_capacity() * sizeof(Entry) : 0;
     if (budget_.hold(stored_, bytes() + nodes_.growth_bytes() + heap_growth)) return true;
     lost_f_ = std::min(lost_f_, f);
     return false;
   }
+  // The open list grows by half of itself (not the library's doubling): at
+  // the peak of a growth the old and the new array coexist.
+  std::size_t next_heap_capacity() const { return heap_.capacity() + heap_.capacity() / 2 + 64; }
   void push(const Entry& en) {
+    if (heap_.size() == heap_.capacity()) heap_.reserve(next_heap_capacity());
     heap_.push_back(en);
     std::push_heap(heap_.begin(), heap_.end(), worse);
   }
   void open_root();
   bool next_open(Entry& top);
+  bool lifted_by_balance(const Entry& top, double& f);
   void expand(const Entry& top);
-  void relax(const Entry& top, const Move& m, int depth);
+  void relax(const Entry& top, const Move& m, int depth, double f_top);
   void improve_from(std::uint32_t id, int e);
   Result finish_stopped(Result r);
 
@@ -82,6 +92,9 @@ class Search {
   int n_, E_;
   exact::BoundModel bounds_;
   exact::BoundFrame frame_;  // the bound's work for the set being expanded (and its counters)
+  exact::BalanceBound balance_;
+  bool balance_on_ = false;
+  std::uint64_t balance_evals_ = 0, balance_lifts_ = 0;
   bool potentials_ = true;   // the reduced view is still in use
   SetTable nodes_;
   std::vector<Entry> heap_;
@@ -196,7 +209,7 @@ bool Search::next_open(Entry& top) {
     std::pop_heap(heap_.begin(), heap_.end(), worse);
     heap_.pop_back();
     std::uint64_t* pay = nodes_.payload(top.set);
-    const int e = static_cast<int>(top.exit);
+    const int e = exit_of(top);
     if (closed_word(pay[e]) || g_of_word(pay[e]) != top.g) continue;  // stale
     if (cfg_.dominance && dominated(top.set, e, top.g)) {
       pay[e] = closed_of(top.g);
@@ -214,12 +227,37 @@ bool Search::next_open(Entry& top) {
   return false;
 }
 
+// The balance bound is evaluated when a state is first taken off the heap
+// (lazily: most generated states are never expanded). If it raises f, the
+// state goes back on the heap with the higher f (or is dropped when that
+// meets the incumbent) and true is returned; otherwise `f` gets the state's
+// best f. Where it raised under 1% of the first 4096 evaluations, it is
+// switched off (dropping a bound keeps the rest admissible).
+bool Search::lifted_by_balance(const Entry& top, double& f) {
+  f = top.f;
+  if (!balance_on_ || (top.exit & kBalanced)) return false;
+  if (balance_evals_ == 4096 && balance_lifts_ * 100 < balance_evals_) {
+    balance_on_ = false;
+    return false;
+  }
+  ++balance_evals_;
+  const double fb = top.g + balance_.value(cur_, exit_of(top), bounds_.root_potentials().data(), ub_ - top.g);
+  if (!(fb > top.f)) return false;
+  ++balance_lifts_;
+  if (fb >= ub_) return true;  // stays closed: it cannot beat the incumbent
+  nodes_.payload(top.set)[exit_of(top)] = open_word(top.g);
+  push(Entry{fb, top.g, top.set, top.exit | kBalanced});
+  return true;
+}
+
 void Search::expand(const Entry& top) {
-  const int e = static_cast<int>(top.exit);
+  const int e = exit_of(top);
   // Periodic rollout: complete the state being expanded greedily, which
   // tightens the incumbent (pruning, and the plan returned if stopped).
   if ((budget_.expanded() & 4095) == 0) improve_from(top.set, e);
   nodes_.read_key(top.set, cur_);
+  double f_top = top.f;
+  if (lifted_by_balance(top, f_top)) return;
   const int depth = cur_.count();
   moves_.clear();
   p_.available(cur_, moves_);
@@ -244,12 +282,15 @@ void Search::expand(const Entry& top) {
   // sets had a non-zero part, they are no longer computed.
   if (budget_.expanded() == 4096 && bounds_.landmarks_possible() && frame_.landmark_frames * 100 < 4096)
     bounds_.drop_landmarks();
-  for (const auto& m : moves_) relax(top, m, depth);
+  for (const auto& m : moves_) relax(top, m, depth, f_top);
 }
 
 // Offers the successor of `top` by move `m` (the set has `depth` objects).
-void Search::relax(const Entry& top, const Move& m, int depth) {
-  const int e = static_cast<int>(top.exit);
+// f_top: the parent's f. The successor's f is at least that (pathmax: an
+// admissible h of the parent is at most the move's cost plus the
+// successor's optimal cost to go, so f_top - g2 is admissible for it).
+void Search::relax(const Entry& top, const Move& m, int depth, double f_top) {
+  const int e = exit_of(top);
   const double g2 = top.g + p_.travel(e, m.enter) + m.cost;
   if (g2 >= ub_) return;
   if (depth + 1 == n_) {  // a complete plan, better than the incumbent
@@ -261,7 +302,7 @@ void Search::relax(const Entry& top, const Move& m, int depth) {
   next_ = cur_;
   next_.add(m.object);
   const int e2 = m.leave;
-  const double f2 = g2 + bounds_.successor(frame_, m.object, e2, m.enter);
+  const double f2 = std::max(f_top, g2 + bounds_.successor(frame_, m.object, e2, m.enter));
   if (f2 >= ub_) return;
   const std::int64_t found = nodes_.find(next_);
   std::uint32_t id;
@@ -290,9 +331,9 @@ Result Search::finish_stopped(Result r) {
   const Entry* best = nullptr;
   for (const auto& en : heap_) {
     lb = std::min(lb, en.f);
-    if (g_of(en.set, static_cast<int>(en.exit)) == en.g && (!best || worse(*best, en))) best = &en;
+    if (g_of(en.set, exit_of(en)) == en.g && (!best || worse(*best, en))) best = &en;
   }
-  if (best) improve_from(best->set, static_cast<int>(best->exit));
+  if (best) improve_from(best->set, exit_of(*best));
   r.steps = std::move(incumbent_);
   r.cost = ub_;
   r.lower_bound = std::min(lb, ub_);

@@ -27,6 +27,7 @@ struct AstarConfig {
   bool free_removal = true;  // docs/solvers.md "Free-removal rule"
   bool dominance = true;
   bool clustering = true;    // paper Section 5.1
+  bool balance = true;       // docs/solvers.md "Balance bound"
 };
 inline ParamTable<AstarConfig> astar_params() {
   using C = AstarConfig;
@@ -40,6 +41,9 @@ inline ParamTable<AstarConfig> astar_params() {
       param(&C::dominance, "dominance", 0, 1, "1: prune (S,e) dominated by (S,e') with g' + travel*(e',e) <= g"),
       param(&C::clustering, "clustering", 0, 1,
             "1: solve independent object groups apart when position is irrelevant"),
+      param(&C::balance, "balance", 0, 1,
+            "1: also the balance bound (options plus the travel their route's degrees need), "
+            "evaluated when a state is expanded (2 <= |E| <= 5)"),
   };
 }
 

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -200,6 +201,44 @@ class BoundModel {
   Landmarks lm_;
   bool use_landmarks_ = false;
   mutable std::vector<double> lm_mk_, lm_drop_;  // scratch of fill_landmarks
+};
+
+// ------------------------------------------------------------ BalanceBound ---
+// The balance bound (balance.cpp, docs/solvers.md "Balance bound"): the least
+// cost, over one bound option per remaining object, of the options plus the
+// cheapest travel giving the robot's route its degrees, capped at theta.
+// pi must be feasible potentials (pi_x - pi_y <= travel*(x, y)); they only
+// steer the pruning, never the value. 2 <= |E| <= kMaxBoundExits, else 0.
+class BalanceBound {
+ public:
+  BalanceBound() = default;
+  explicit BalanceBound(const Problem& p);
+  // A lower bound on every completion of (removed, exit); when the true
+  // value is at least theta the result may be anything in [base, theta].
+  double value(const ObjectSet& removed, int exit, const double* pi, double theta) const;
+
+ private:
+  struct Choice {
+    int enter, leave;
+    double cost, excess;
+  };
+  struct State {
+    std::uint64_t key;
+    double cost, excess;
+  };
+  double transport(const int* s) const;
+  double route(std::uint64_t key, const int* fixed, int exit) const;
+
+  int e_ = 0;
+  std::uint64_t zero_ = 0;
+  std::vector<double> t_;
+  std::vector<std::vector<OptionBound>> opts_;
+  // Scratch of one call (the model serves one search at a time).
+  mutable std::vector<int> amb_;
+  mutable std::vector<Choice> amb_opts_;
+  mutable std::vector<double> red_;
+  mutable std::vector<State> cur_, nxt_;
+  mutable std::unordered_map<std::uint64_t, double> cache_;
 };
 
 // Is object k's move `m`, at exit `exit`, a free removal?

@@ -78,13 +78,15 @@ TEST_CASE("astar at its memory cap: tables never above the cap, a plan and a pro
   s.seed = 7;
   const auto in = crp::random_instance(s);
   const crp::AbstractProblem p(in);
-  const auto full = run(p, "astar");
+  // Without the balance bound, which closes this instance in a few hundred
+  // states: the test needs a search that fills a table.
+  const auto full = run(p, "astar:balance=0");
   REQUIRE(full.status == crp::Status::optimal);
   REQUIRE(full.peak_bytes > (1u << 18));
   for (std::uint64_t cap : {full.peak_bytes / 2, full.peak_bytes / 8, std::uint64_t{1} << 16}) {
     crp::Limits lim;
     lim.max_bytes = cap;
-    const auto r = run(p, "astar", lim);
+    const auto r = run(p, "astar:balance=0", lim);
     INFO("cap=" << cap << " peak=" << r.peak_bytes << " lb=" << r.lower_bound << " opt=" << full.cost);
     CHECK(r.status == crp::Status::feasible);
     CHECK(r.stop_reason == "memory-limit");
@@ -104,7 +106,7 @@ TEST_CASE("astar stores under 100 bytes per state, open list included") {
   const crp::AbstractProblem p(in);
   crp::Limits lim;
   lim.max_expansions = 200000;
-  const auto r = run(p, "astar:bound=1", lim);
+  const auto r = run(p, "astar:bound=1,balance=0", lim);
   REQUIRE(r.stored > 100000);
   CHECK(static_cast<double>(r.peak_bytes) / static_cast<double>(r.stored) < 100.0);
 }
