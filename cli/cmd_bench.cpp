@@ -1,7 +1,10 @@
 // `crp bench`: the benchmark of docs/performance.md on random abstract
-// instances (and, with --gadgets, the reduction's gadget instances). The
-// harness is crp::bench::run_abstract (bench/); this file declares the
-// options and prints the progress lines and the markdown table.
+// instances (and, with --gadgets, the reduction's gadget instances), and
+// `crp bench lmcut FILE...`, astar's root bound against the LM-cut value of
+// the whole planning task (docs/performance.md, "The root bound against
+// LM-cut"). The harnesses are crp::bench::run_abstract and run_lmcut
+// (bench/); this file declares the options and prints the progress lines and
+// the markdown tables.
 #include "command.hpp"
 #include "output.hpp"
 
@@ -10,6 +13,8 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace crp::cli {
 namespace {
@@ -25,6 +30,27 @@ int run_bench(const BenchArgs& a) {
   return kExitOk;
 }
 
+struct LmcutArgs {
+  std::vector<std::string> files;
+  double time_limit = 30.0;
+  std::string out = "-";
+};
+
+void add_bench_lmcut(CLI::App& bench, int* exit_code) {
+  auto a = std::make_shared<LmcutArgs>();
+  CLI::App* sub = bench.add_subcommand(
+      "lmcut", "astar's root bound against the LM-cut value of the instance's planning task (crp export pddl)");
+  sub->add_option("FILE", a->files, "crp-abstract instances")->required();
+  sub->add_option("--time-limit", a->time_limit, "seconds for astar to prove the optimum, per instance")
+      ->capture_default_str();
+  sub->add_option("-o,--output", a->out, "where the markdown table goes (progress lines go to stderr)")
+      ->capture_default_str();
+  sub->callback([a, exit_code] {
+    write_output(a->out, bench::run_lmcut(a->files, a->time_limit, std::cerr));
+    *exit_code = kExitOk;
+  });
+}
+
 }  // namespace
 
 void add_bench(CLI::App& root, int* exit_code) {
@@ -38,7 +64,10 @@ void add_bench(CLI::App& root, int* exit_code) {
   sub->add_option("--exact", a->exact, "exact solvers to compare, the first as reference (default: every exact solver of `crp solvers`)");
   sub->add_option("-o,--output", a->out, "also write the markdown table here");
   sub->add_flag("--gadgets", a->gadgets, "also run the exact solvers on the reduction's gadget instances");
-  sub->callback([a, exit_code] { *exit_code = run_bench(*a); });
+  add_bench_lmcut(*sub, exit_code);
+  sub->callback([a, sub, exit_code] {
+    if (sub->get_subcommands().empty()) *exit_code = run_bench(*a);
+  });
 }
 
 }  // namespace crp::cli

@@ -69,7 +69,9 @@ target_link_libraries(test_verify_cli PRIVATE ${OMPL_LIBRARIES})
 crp_test(test_cli cli SOURCES cli/cli_test.cpp cli/conventions_test.cpp cli/experiment_test.cpp cli/gen_test.cpp
   LIBS crp_sequencing nlohmann_json::nlohmann_json CLI)
 crp_test(test_cli_harness cli SOURCES cli/campaign_test.cpp LIBS crp_verify crp_mpsat)
-crp_test(test_bench bench SOURCES bench/bench_test.cpp bench/experiment_test.cpp LIBS crp_bench crp_sequencing)
+crp_test(test_bench bench SOURCES bench/bench_test.cpp bench/experiment_test.cpp bench/lmcut_test.cpp
+  LIBS crp_bench crp_sequencing)
+crp_test(test_bench_cli bench SOURCES bench/lmcut_cli_test.cpp LIBS crp_common CLI)
 
 # Behaviour lock: the README's and the demo's commands give the recorded
 # transcript (tests/cli/golden.sh; timings blanked).

@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+namespace crp {
+struct Instance;  // crp/model.hpp
+}
+
 namespace crp::bench {
 
 // `crp bench`: the exact solvers side by side on each random instance (the
@@ -41,6 +45,40 @@ struct SceneSpec {
   std::string exact = "astar", heuristic = "greedy";
 };
 std::string run_scene(const SceneSpec& spec, std::ostream& log);
+
+// `crp bench lmcut` (bench/src/lmcut.cpp; docs/performance.md, "The root
+// bound against LM-cut"): a measuring tool for astar's root bound. The
+// LM-cut value (Helmert & Domshlak, ICAPS 2009) at the initial state of the
+// delete relaxation of the whole STRIPS task that `crp export pddl` writes
+// (moves at travel* cost, one action per object and option; unscaled
+// costs). kInf when the relaxation has no plan. `hmax` is h^max(goal) before
+// the first cut; `cuts` is the number of landmarks found.
+struct LmcutValue {
+  double h = 0.0;
+  double hmax = 0.0;
+  int cuts = 0;
+};
+LmcutValue lmcut_initial(const Instance& inst);
+
+// One instance: LM-cut, astar's root bound (default parameters, nothing
+// expanded: min(greedy plan, h(root))), and the optimum if astar proves it
+// within `time_limit` seconds (`proved`; optimum kInf when infeasible).
+struct LmcutRow {
+  std::string name;
+  int objects = 0;
+  double lmcut = 0.0, root_bound = 0.0, optimum = 0.0;
+  bool proved = false;
+};
+LmcutRow lmcut_row(const Instance& inst, const std::string& name, double time_limit);
+// root_bound >= lmcut up to a relative 1e-9 (both kInf counts as >=).
+bool root_at_least_lmcut(const LmcutRow& r);
+// The markdown table of the rows and a summary line (how many rows have
+// root >= LM-cut, the worst ratio root / LM-cut).
+std::string lmcut_table(const std::vector<LmcutRow>& rows);
+// Reads each crp-abstract file (named by its file name without .json),
+// writes one progress line per file to `log`, returns lmcut_table. Throws
+// UsageError for a non-positive time limit, InputError for a bad file.
+std::string run_lmcut(const std::vector<std::string>& files, double time_limit, std::ostream& log);
 
 // The median of `v` (NaN when empty); the mean of two middle values.
 double median(std::vector<double> v);
