@@ -214,8 +214,13 @@ LmcutRow lmcut_row(const Instance& inst, const std::string& name, double time_li
   // clustering splits the instance).
   RunOptions root;
   root.limits.max_expansions = 0;
-  const Result r0 = solve(prob, astar, root);
-  row.root_bound = r0.lower_bound;
+  row.root_bound = solve(prob, astar, root).lower_bound;
+  // `crp solve --max-states 2`: the root is expanded, one successor stored,
+  // the state limit stops the search, and the lower bound is the least f
+  // among the root's successors (docs/solvers.md, "astar").
+  RunOptions step;
+  step.limits.max_states = 2;
+  row.after_root = solve(prob, astar, step).lower_bound;
   RunOptions full;
   full.limits.time_limit_s = time_limit;
   const Result r = solve(prob, astar, full);
@@ -224,31 +229,37 @@ LmcutRow lmcut_row(const Instance& inst, const std::string& name, double time_li
   return row;
 }
 
-bool root_at_least_lmcut(const LmcutRow& r) {
-  if (std::isinf(r.lmcut)) return std::isinf(r.root_bound);
-  return r.root_bound >= r.lmcut - 1e-9 * std::max(1.0, std::fabs(r.lmcut));
+namespace {
+bool at_least(double bound, double lmcut) {
+  if (std::isinf(lmcut)) return std::isinf(bound);
+  return bound >= lmcut - 1e-9 * std::max(1.0, std::fabs(lmcut));
 }
+}  // namespace
+
+bool root_at_least_lmcut(const LmcutRow& r) { return at_least(r.root_bound, r.lmcut); }
 
 std::string lmcut_table(const std::vector<LmcutRow>& rows) {
   std::ostringstream md;
-  md << "| instance | objects | LM-cut h(init) | astar root bound | root / LM-cut | optimum (astar) |\n"
-     << "|---|---|---|---|---|---|\n";
-  int ok = 0;
+  md << "| instance | objects | LM-cut h(init) | astar h(root) | h(root) / LM-cut | astar lb, --max-states 2 | "
+        "optimum (astar) |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  int ok = 0, ok_after = 0;
   double worst = kInf;
   std::string worst_name;
   for (const auto& r : rows) {
     const double ratio = r.lmcut > 0.0 && !std::isinf(r.lmcut) ? r.root_bound / r.lmcut : NAN;
     md << "| " << r.name << " | " << r.objects << " | " << cell(r.lmcut) << " | " << cell(r.root_bound) << " | "
-       << (std::isnan(ratio) ? std::string("-") : fmt::fixed(ratio, 3)) << " | "
+       << fmt::fixed(ratio, 3) << " | " << cell(r.after_root) << " | "
        << (!r.proved ? std::string("not proved") : std::isinf(r.optimum) ? std::string("infeasible")
                                                                          : cell(r.optimum))
        << " |\n";
     ok += root_at_least_lmcut(r);
+    ok_after += at_least(r.after_root, r.lmcut);
     if (!std::isnan(ratio) && ratio < worst) worst = ratio, worst_name = r.name;
   }
-  md << "\nroot bound >= LM-cut on " << ok << " of " << rows.size() << " instances";
-  if (!worst_name.empty()) md << "; worst root / LM-cut " << fmt::fixed(worst, 3) << " (" << worst_name << ")";
-  md << "\n";
+  md << "\nh(root) >= LM-cut on " << ok << " of " << rows.size() << " instances";
+  if (!worst_name.empty()) md << "; worst h(root) / LM-cut " << fmt::fixed(worst, 3) << " (" << worst_name << ")";
+  md << "; lb at --max-states 2 >= LM-cut on " << ok_after << " of " << rows.size() << "\n";
   return md.str();
 }
 
@@ -261,7 +272,7 @@ std::string run_lmcut(const std::vector<std::string>& files, double time_limit, 
     rows.push_back(lmcut_row(read_instance(f), name, time_limit));
     const LmcutRow& r = rows.back();
     log << "  " << name << " objects=" << r.objects << " lmcut=" << fmt::shortest(r.lmcut)
-        << " root=" << fmt::shortest(r.root_bound)
+        << " root=" << fmt::shortest(r.root_bound) << " after-root=" << fmt::shortest(r.after_root)
         << " optimum=" << (r.proved ? fmt::shortest(r.optimum) : std::string("not-proved")) << "\n";
   }
   return lmcut_table(rows);

@@ -40,13 +40,14 @@ TEST_CASE("crp bench lmcut prints one row per instance and the summary") {
   REQUIRE(r.code == crp::kExitOk);
   const auto rows = table_lines(r.out);
   REQUIRE(rows.size() == 4);
-  CHECK(rows[0] == "| instance | objects | LM-cut h(init) | astar root bound | root / LM-cut | optimum (astar) |");
+  CHECK(rows[0] == "| instance | objects | LM-cut h(init) | astar h(root) | h(root) / LM-cut | "
+                   "astar lb, --max-states 2 | optimum (astar) |");
   CHECK(has(rows[2], "| fig-example | 2 | 8.50 | "));
   CHECK(has(rows[2], " | 8.50 |"));
   CHECK(has(rows[3], "| three-exits | 5 | "));
   CHECK(has(rows[3], " | 18.50 |"));
-  CHECK(has(r.out, "root bound >= LM-cut on "));
-  CHECK(has(r.out, " of 2 instances"));
+  CHECK(has(r.out, "h(root) >= LM-cut on "));
+  CHECK(has(r.out, " of 2 instances; worst h(root) / LM-cut "));
   CHECK(has(r.err, "fig-example objects=2 lmcut=8.5 "));
   CHECK(has(r.err, "three-exits objects=5 "));
 }

@@ -195,12 +195,14 @@ TEST_CASE("lmcut rows: the root bound, the optimum and the summary line") {
   CHECK(row.optimum == 8.5);
   CHECK(row.root_bound <= row.optimum);
   CHECK(row.root_bound > 0.0);
-  crp::bench::LmcutRow low{"low", 3, 10.0, 9.0, 12.0, true};
-  crp::bench::LmcutRow high{"high", 3, 10.0, 11.0, 0.0, false};
+  CHECK(row.after_root <= row.optimum);
+  crp::bench::LmcutRow low{"low", 3, 10.0, 9.0, 10.0, 12.0, true};
+  crp::bench::LmcutRow high{"high", 3, 10.0, 11.0, 11.0, 0.0, false};
   CHECK_FALSE(crp::bench::root_at_least_lmcut(low));
   CHECK(crp::bench::root_at_least_lmcut(high));
   const std::string md = crp::bench::lmcut_table({low, high});
-  CHECK(md.find("| low | 3 | 10.00 | 9.00 | 0.900 | 12.00 |") != std::string::npos);
-  CHECK(md.find("| high | 3 | 10.00 | 11.00 | 1.100 | not proved |") != std::string::npos);
-  CHECK(md.find("root bound >= LM-cut on 1 of 2 instances; worst root / LM-cut 0.900 (low)") != std::string::npos);
+  CHECK(md.find("| low | 3 | 10.00 | 9.00 | 0.900 | 10.00 | 12.00 |") != std::string::npos);
+  CHECK(md.find("| high | 3 | 10.00 | 11.00 | 1.100 | 11.00 | not proved |") != std::string::npos);
+  CHECK(md.find("h(root) >= LM-cut on 1 of 2 instances; worst h(root) / LM-cut 0.900 (low); "
+                "lb at --max-states 2 >= LM-cut on 2 of 2") != std::string::npos);
 }

@@ -60,20 +60,24 @@ struct LmcutValue {
 };
 LmcutValue lmcut_initial(const Instance& inst);
 
-// One instance: LM-cut, astar's root bound (default parameters, nothing
-// expanded: min(greedy plan, h(root))), and the optimum if astar proves it
-// within `time_limit` seconds (`proved`; optimum kInf when infeasible).
+// One instance: LM-cut; astar's root bound (default parameters, nothing
+// expanded: min(greedy plan, h(root)), what `crp solve --max-states 1`
+// reports); astar's lower bound once the root is expanded (`crp solve
+// --max-states 2`: the least f among the root's successors); and the optimum
+// if astar proves it within `time_limit` seconds (`proved`; optimum kInf
+// when infeasible).
 struct LmcutRow {
   std::string name;
   int objects = 0;
-  double lmcut = 0.0, root_bound = 0.0, optimum = 0.0;
+  double lmcut = 0.0, root_bound = 0.0, after_root = 0.0, optimum = 0.0;
   bool proved = false;
 };
 LmcutRow lmcut_row(const Instance& inst, const std::string& name, double time_limit);
 // root_bound >= lmcut up to a relative 1e-9 (both kInf counts as >=).
 bool root_at_least_lmcut(const LmcutRow& r);
 // The markdown table of the rows and a summary line (how many rows have
-// root >= LM-cut, the worst ratio root / LM-cut).
+// h(root) >= LM-cut, the worst ratio h(root) / LM-cut, how many have the
+// --max-states 2 bound >= LM-cut).
 std::string lmcut_table(const std::vector<LmcutRow>& rows);
 // Reads each crp-abstract file (named by its file name without .json),
 // writes one progress line per file to `log`, returns lmcut_table. Throws
