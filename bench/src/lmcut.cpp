@@ -189,7 +189,7 @@ LmcutValue lmcut_initial(const Instance& inst) {
   while (h.fact[t.goal] > 0.0) {
     const std::vector<int> cut = find_cut(t, cost, h);
     if (cut.empty() || out.cuts > static_cast<int>(cost.size()))
-      throw std::logic_error("lmcut: no cut although h^max(goal) > 0");
+      throw std::logic_error("lmcut: no cut, or more rounds than actions, although h^max(goal) > 0");
     double m = kInf;
     for (int a : cut) m = std::min(m, cost[a]);
     if (!(m > 0.0)) throw std::logic_error("lmcut: a cut with a zero-cost action");
@@ -210,8 +210,8 @@ LmcutRow lmcut_row(const Instance& inst, const std::string& name, double time_li
   const AbstractProblem prob(inst);
   const SolverChoice astar = parse_solver_spec("astar");
   // Nothing expanded: the lower bound is min(greedy plan, h(root)), the
-  // root bound of docs/solvers.md "Bounds" (summed over the components when
-  // clustering splits the instance).
+  // root bound of docs/solvers.md "Bounds" (with no expansion allowed, the
+  // flat search that runs before clustering answers).
   RunOptions root;
   root.limits.max_expansions = 0;
   row.root_bound = solve(prob, astar, root).lower_bound;

@@ -1,6 +1,7 @@
 // Benchmarks of the solvers (docs/performance.md): `crp bench` on random
 // abstract instances and the reduction's gadget instances, `crp scene bench`
-// on generated geometric scenes (paper Section 6.1 settings). Benchmarks, not
+// on generated geometric scenes (paper Section 6.1 settings), and `crp bench
+// lmcut`, which measures astar's root bound against LM-cut. Benchmarks, not
 // tests: they measure wall-clock time. Each returns its markdown report and
 // writes one progress line per solver run to `log`; the command line prints.
 #pragma once
