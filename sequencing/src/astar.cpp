@@ -187,7 +187,12 @@ void Search::improve_from(std::uint32_t id, int e) {
 // incumbent.
 void Search::open_root() {
   const int start = p_.start();
-  const double lb = bounds_.lower_bound(cur_, start);
+  double lb = bounds_.lower_bound(cur_, start);
+  std::uint32_t flag = 0;
+  if (balance_on_ && lb < ub_) {  // the root's balance bound, so that a stop at the root reports it
+    lb = std::max(lb, balance_.value(cur_, start, bounds_.root_potentials().data(), ub_));
+    flag = kBalanced;
+  }
   if (lb >= ub_) return;
   bool ins = false;
   const std::uint32_t root = nodes_.insert(cur_, &ins);
@@ -195,7 +200,7 @@ void Search::open_root() {
   for (int x = 0; x < E_; ++x) pay[x] = open_word(kInf);
   pay[start] = open_word(0.0);
   stored_ = 1;
-  heap_.push_back(Entry{lb, 0.0, root, static_cast<std::uint32_t>(start)});
+  heap_.push_back(Entry{lb, 0.0, root, static_cast<std::uint32_t>(start) | flag});
 }
 
 // Pops the next open state to expand into `top`, skipping stale and
