@@ -80,7 +80,7 @@ class Search {
   }
   void open_root();
   bool next_open(Entry& top);
-  bool lifted_by_balance(const Entry& top, double& f);
+  bool lifted_by_balance(const Entry& top);
   void expand(const Entry& top);
   void relax(const Entry& top, const Move& m, int depth, double f_top);
   void improve_from(std::uint32_t id, int e);
@@ -220,6 +220,13 @@ bool Search::next_open(Entry& top) {
       pay[e] = closed_of(top.g);
       continue;
     }
+    if (balance_on_ && !(top.exit & kBalanced)) {
+      nodes_.read_key(top.set, cur_);
+      if (lifted_by_balance(top)) {  // back on the heap with a higher f, or dropped: not expanded
+        if ((balance_lifts_ & 255) == 0 && !budget_.in_time()) return false;
+        continue;
+      }
+    }
     const std::uint64_t b = bytes();
     peak_ = std::max(peak_, b);
     if (!budget_.spend(stored_, b)) {
@@ -233,14 +240,13 @@ bool Search::next_open(Entry& top) {
 }
 
 // The balance bound is evaluated when a state is first taken off the heap
-// (lazily: most generated states are never expanded). If it raises f, the
-// state goes back on the heap with the higher f (or is dropped when that
-// meets the incumbent) and true is returned; otherwise `f` gets the state's
-// best f. Where it raised under 1% of the first 4096 evaluations, it is
-// switched off (dropping a bound keeps the rest admissible).
-bool Search::lifted_by_balance(const Entry& top, double& f) {
-  f = top.f;
-  if (!balance_on_ || (top.exit & kBalanced)) return false;
+// (lazily: most generated states are never expanded), with its set in cur_.
+// If it raises f, the state goes back on the heap with the higher f (or is
+// dropped when that meets the incumbent) and true is returned; either way
+// the state is not expanded now and no expansion is counted. Where it raised
+// under 1% of the first 4096 evaluations, it is switched off (dropping a
+// bound keeps the rest admissible).
+bool Search::lifted_by_balance(const Entry& top) {
   if (balance_evals_ == 4096 && balance_lifts_ * 100 < balance_evals_) {
     balance_on_ = false;
     return false;
@@ -249,8 +255,7 @@ bool Search::lifted_by_balance(const Entry& top, double& f) {
   const double fb = top.g + balance_.value(cur_, exit_of(top), bounds_.root_potentials().data(), ub_ - top.g);
   if (!(fb > top.f)) return false;
   ++balance_lifts_;
-  if (fb >= ub_) return true;  // stays closed: it cannot beat the incumbent
-  nodes_.payload(top.set)[exit_of(top)] = open_word(top.g);
+  if (fb >= ub_) return true;  // closed for good: it cannot beat the incumbent
   push(Entry{fb, top.g, top.set, top.exit | kBalanced});
   return true;
 }
@@ -261,8 +266,7 @@ void Search::expand(const Entry& top) {
   // tightens the incumbent (pruning, and the plan returned if stopped).
   if ((budget_.expanded() & 4095) == 0) improve_from(top.set, e);
   nodes_.read_key(top.set, cur_);
-  double f_top = top.f;
-  if (lifted_by_balance(top, f_top)) return;
+  const double f_top = top.f;
   const int depth = cur_.count();
   moves_.clear();
   p_.available(cur_, moves_);

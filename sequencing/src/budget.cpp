@@ -71,4 +71,9 @@ bool Budget::spend(std::uint64_t stored, std::uint64_t bytes) {
 
 bool Budget::hold(std::uint64_t stored, std::uint64_t bytes) { return !over_caps(stored, bytes); }
 
+bool Budget::in_time() {
+  if (reason_.empty() && lim_.time_limit_s != kInf && elapsed() >= lim_.time_limit_s) reason_ = "time-limit";
+  return reason_.empty();
+}
+
 }  // namespace crp::kit

@@ -34,6 +34,9 @@ class Budget {
   // The state and byte caps alone, for growth inside an expansion (no
   // expansion counted, no clock read).
   bool hold(std::uint64_t stored, std::uint64_t bytes);
+  // The time limit alone, for work between expansions (no expansion
+  // counted): false, with reason() "time-limit", once it has passed.
+  bool in_time();
 
   std::uint64_t expanded() const { return expanded_; }
   bool stopped() const { return !reason_.empty(); }
