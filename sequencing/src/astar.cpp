@@ -252,11 +252,19 @@ bool Search::lifted_by_balance(const Entry& top) {
     return false;
   }
   ++balance_evals_;
-  const double fb = top.g + balance_.value(cur_, exit_of(top), bounds_.root_potentials().data(), ub_ - top.g);
+  // Only as far as needed: whether the state stays first on the heap. The
+  // value is asked up to theta, a little past the next state's f (a small
+  // theta leaves few undecided objects, so the evaluation is cheap). Capped
+  // at theta, the state goes back with f = g + theta and is asked again
+  // when it comes first again; below theta the value is exact and final.
+  const double f_next = heap_.empty() ? top.f : std::max(top.f, heap_.front().f);
+  const double theta = std::min(ub_ - top.g, f_next - top.g + (ub_ - top.f) / 16);
+  const double hb = balance_.value(cur_, exit_of(top), bounds_.root_potentials().data(), theta);
+  const double fb = top.g + hb;
   if (!(fb > top.f)) return false;
   ++balance_lifts_;
   if (fb >= ub_) return true;  // closed for good: it cannot beat the incumbent
-  push(Entry{fb, top.g, top.set, top.exit | kBalanced});
+  push(Entry{fb, top.g, top.set, hb < theta ? top.exit | kBalanced : top.exit});
   return true;
 }
 
