@@ -7,6 +7,8 @@
 #include <crp/error.hpp>
 #include <crp/solver.hpp>
 
+#include "markdown.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <sstream>
@@ -17,14 +19,7 @@ namespace {
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-std::vector<std::string> table_lines(const std::string& md) {
-  std::vector<std::string> out;
-  std::istringstream is(md);
-  std::string line;
-  while (std::getline(is, line))
-    if (!line.empty() && line[0] == '|') out.push_back(line);
-  return out;
-}
+using crp::test::table_lines;
 
 int cells(const std::string& line) {
   int n = 0;

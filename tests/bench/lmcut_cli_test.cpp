@@ -7,6 +7,8 @@
 
 #include "../cli/process.hpp"
 
+#include "markdown.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <sstream>
@@ -22,14 +24,7 @@ std::string data(const std::string& name) { return std::string(CRP_SOURCE_DIR) +
 std::string q(const std::string& path) { return crp::test::quoted(path); }
 Run run_crp(const std::string& args) { return crp::test::run_crp(args, "lmcut_cli_test"); }
 
-std::vector<std::string> table_lines(const std::string& md) {
-  std::vector<std::string> out;
-  std::istringstream is(md);
-  std::string line;
-  while (std::getline(is, line))
-    if (!line.empty() && line[0] == '|') out.push_back(line);
-  return out;
-}
+using crp::test::table_lines;
 
 }  // namespace
 
