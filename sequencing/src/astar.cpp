@@ -82,7 +82,7 @@ class Search {
   bool next_open(Entry& top);
   bool lifted_by_balance(const Entry& top);
   void expand(const Entry& top);
-  void relax(const Entry& top, const Move& m, int depth, double f_top);
+  void relax(const Entry& top, const Move& m, int depth);
   void improve_from(std::uint32_t id, int e);
   Result finish_stopped(Result r);
 
@@ -95,7 +95,6 @@ class Search {
   exact::BalanceBound balance_;
   bool balance_on_ = false;
   std::uint64_t balance_evals_ = 0, balance_lifts_ = 0;
-  double parent_fb_ = -kInf;  // g + balance bound of the state being expanded, -inf if not computed
   bool potentials_ = true;   // the reduced view is still in use
   SetTable nodes_;
   std::vector<Entry> heap_;
@@ -221,7 +220,6 @@ bool Search::next_open(Entry& top) {
       pay[e] = closed_of(top.g);
       continue;
     }
-    parent_fb_ = (top.exit & kBalanced) ? top.f : -kInf;
     if (balance_on_ && !(top.exit & kBalanced)) {
       nodes_.read_key(top.set, cur_);
       if (lifted_by_balance(top)) {  // back on the heap with a higher f, or dropped: not expanded
@@ -263,10 +261,7 @@ bool Search::lifted_by_balance(const Entry& top) {
   const double theta = std::min(ub_ - top.g, f_next - top.g + (ub_ - top.f) / 16);
   const double hb = balance_.value(cur_, exit_of(top), bounds_.root_potentials().data(), theta);
   const double fb = top.g + hb;
-  if (!(fb > top.f)) {
-    parent_fb_ = fb;
-    return false;
-  }
+  if (!(fb > top.f)) return false;
   ++balance_lifts_;
   if (fb >= ub_) return true;  // closed for good: it cannot beat the incumbent
   push(Entry{fb, top.g, top.set, hb < theta ? top.exit | kBalanced : top.exit});
@@ -279,7 +274,6 @@ void Search::expand(const Entry& top) {
   // tightens the incumbent (pruning, and the plan returned if stopped).
   if ((budget_.expanded() & 4095) == 0) improve_from(top.set, e);
   nodes_.read_key(top.set, cur_);
-  const double f_top = parent_fb_;
   const int depth = cur_.count();
   moves_.clear();
   p_.available(cur_, moves_);
@@ -304,16 +298,13 @@ void Search::expand(const Entry& top) {
   // sets had a non-zero part, they are no longer computed.
   if (budget_.expanded() == 4096 && bounds_.landmarks_possible() && frame_.landmark_frames * 100 < 4096)
     bounds_.drop_landmarks();
-  for (const auto& m : moves_) relax(top, m, depth, f_top);
+  for (const auto& m : moves_) relax(top, m, depth);
 }
 
 // Offers the successor of `top` by move `m` (the set has `depth` objects).
-// f_top: the parent's g plus its balance bound (-inf when not computed). The
-// successor's f is at least that (pathmax: an admissible h of the parent is
-// at most the move's cost plus the successor's optimal cost to go, so
-// f_top - g2 is admissible for it). The parent's other bounds are not
-// carried over: the frame already bounds the successor with them.
-void Search::relax(const Entry& top, const Move& m, int depth, double f_top) {
+// Its f is not raised to the parent's (pathmax): tried, it multiplied the
+// reopened states (docs/solvers.md "Balance bound").
+void Search::relax(const Entry& top, const Move& m, int depth) {
   const int e = exit_of(top);
   const double g2 = top.g + p_.travel(e, m.enter) + m.cost;
   if (g2 >= ub_) return;
@@ -326,7 +317,7 @@ void Search::relax(const Entry& top, const Move& m, int depth, double f_top) {
   next_ = cur_;
   next_.add(m.object);
   const int e2 = m.leave;
-  const double f2 = std::max(f_top, g2 + bounds_.successor(frame_, m.object, e2, m.enter));
+  const double f2 = g2 + bounds_.successor(frame_, m.object, e2, m.enter);
   if (f2 >= ub_) return;
   const std::int64_t found = nodes_.find(next_);
   std::uint32_t id;
