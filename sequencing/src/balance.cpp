@@ -163,8 +163,7 @@ double BalanceBound::value(const ObjectSet& removed, int exit, const double* pi,
     red_.push_back(u);
   }
   base += pi[exit] - top;
-  const double cut = theta;
-  const double slack = cut - base;
+  const double slack = theta - base;
   if (!(slack > 0.0)) return base;
   std::size_t i = 0;
   for (int k = 0; k < n; ++k) {
@@ -197,7 +196,7 @@ double BalanceBound::value(const ObjectSet& removed, int exit, const double* pi,
       for (int o = amb_[j]; o < amb_[j + 1]; ++o) {
         const Choice& c = amb_opts_[o];
         const double ex = st.excess + c.excess;
-        if (base + ex >= cut) continue;
+        if (base + ex >= theta) continue;
         nxt_.push_back(State{st.key + unit(c.enter) - unit(c.leave), st.cost + c.cost, ex});
       }
     std::sort(nxt_.begin(), nxt_.end(), [](const State& a, const State& b) {
