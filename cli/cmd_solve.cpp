@@ -86,7 +86,9 @@ std::string declared_format(const std::string& path) {
 }
 
 // A crp-scene: the same solvers on the scene cost oracle (paper Section 3.2).
-// `crp scene solve` (scene_only) also records the oracle's statistics.
+// `crp scene solve` (scene_only) also records the oracle's statistics. The
+// time limit counts from opt.limits.started (docs/solvers.md "Limits"), so
+// reading and building the oracle count too.
 nlohmann::json solve_scene(const std::string& file, const SolverChoice& choice, const RunOptions& opt,
                            bool oracle_stats, Result* r, double* build_s) {
   geo::Scene scene = geo::read_scene(file);
@@ -105,8 +107,10 @@ nlohmann::json solve_scene(const std::string& file, const SolverChoice& choice, 
 
 // The one `solve` verb (`crp solve`, and `crp scene solve` with scene_only).
 int run_solve(const SolveArgs& a, CLI::App* sub, bool scene_only) {
+  const auto started = std::chrono::steady_clock::now();
   SolverChoice choice = parse_solver_spec(a.solver);  // UsageError first: nothing read yet
   RunOptions opt;
+  opt.limits.started = started;  // the limit covers reading and building too
   opt.seed = parse_count(a.seed, "--seed");
   if (sub->count("--time-limit")) {
     if (!std::isfinite(a.time_limit) || a.time_limit <= 0)
@@ -126,7 +130,7 @@ int run_solve(const SolveArgs& a, CLI::App* sub, bool scene_only) {
   } else {
     Instance inst = read_instance(a.file);
     AbstractProblem problem(inst);
-    r = solve(problem, choice, opt);
+      r = solve(problem, choice, opt);
     plan = plan_to_json(problem, inst.name, choice, opt, r);
   }
   write_output(a.out, plan.dump(2) + "\n");

@@ -23,5 +23,6 @@ add_library(crp_geometry STATIC
   src/visgraph.cpp)
 target_include_directories(crp_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+find_package(Threads REQUIRED)  # the plan writer realises steps on every core
 target_link_libraries(crp_geometry PUBLIC crp_sequencing
-  PRIVATE CGAL::CGAL Boost::boost PkgConfig::CAIRO Eigen3::Eigen)
+  PRIVATE CGAL::CGAL Boost::boost PkgConfig::CAIRO Eigen3::Eigen Threads::Threads)

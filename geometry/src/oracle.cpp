@@ -49,7 +49,8 @@ struct SceneProblem::Impl {
       ObjectSet R(p.n);
       for (int j = 0; j < p.n; ++j)
         if (j != k) R.add(j);
-      const ExitDists D = exit_dists(p, R, nullptr, counters);
+      // Only k's base poses are read: each search stops once they are settled.
+      const ExitDists D = exit_dists(p, R, nullptr, counters, base_nodes(p, k));
       std::vector<Move> mv;
       moves_for(p, R, D, k, mv);
       for (const auto& m : mv) bounds[k].push_back(OptionBound{m.enter, m.leave, m.cost});
@@ -193,17 +194,21 @@ std::vector<int> SceneProblem::exit_regions() const {
     ObjectSet all(num_objects());
     for (int k = 0; k < num_objects(); ++k) all.add(k);
     impl_->regions.assign(num_objects(), 0);
+    // One search per exit with every object gone; a midpoint's distance is
+    // then the least of |c v| + d(exit, v) over the nodes v it sees (the
+    // exit's own node among them), as distance() would find it.
+    const ExitDists D = exit_dists(impl_->p, all, nullptr, impl_->counters);
     for (int k = 0; k < num_objects(); ++k) {
       Point c{0, 0};
       for (const Point& v : s.objects[k].shape) c = {c.x + v.x, c.y + v.y};
       const double nv = static_cast<double>(s.objects[k].shape.size());
       c = {c.x / nv, c.y / nv};
+      const std::vector<double> d = point_exit_dists(impl_->p, all, D, c);
       double best = kInf;
       for (int e = 0; e < num_exits(); ++e) {
         const Point m = s.exits[e].mid();
-        double d = distance(all, m, c);
-        if (!std::isfinite(d)) d = std::hypot(c.x - m.x, c.y - m.y);
-        if (d < best) best = d, impl_->regions[k] = e;
+        const double de = std::isfinite(d[e]) ? d[e] : std::hypot(c.x - m.x, c.y - m.y);
+        if (de < best) best = de, impl_->regions[k] = e;
       }
     }
   });

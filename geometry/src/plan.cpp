@@ -4,6 +4,10 @@
 // and replayed without re-planning.
 #include <crp/geometry.hpp>
 
+#include <algorithm>
+#include <exception>
+#include <thread>
+
 namespace crp::geo {
 
 using nlohmann::json;
@@ -24,10 +28,33 @@ json scene_plan_to_json(const SceneProblem& p, const SolverChoice& choice, const
   const Timing& tm = p.scene().timing;
   if (tm.given)
     plan["execution_time_s"] = r.cost / tm.speed + static_cast<double>(r.steps.size()) * (tm.grasp_s + tm.release_s);
-  ObjectSet removed(p.num_objects());
-  for (std::size_t i = 0; i < r.steps.size(); ++i) {
-    const Step& s = r.steps[i];
-    StepDetail d = p.detail(removed, s.object, s.option);
+  // Each step is realised in the state before it; detail() is safe from
+  // several threads at once, so the steps are shared among the cores.
+  const std::size_t m = r.steps.size();
+  std::vector<ObjectSet> before(m, ObjectSet(p.num_objects()));
+  for (std::size_t i = 1; i < m; ++i) {
+    before[i] = before[i - 1];
+    before[i].add(r.steps[i - 1].object);
+  }
+  std::vector<StepDetail> details(m);
+  const std::size_t workers = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
+  std::vector<std::exception_ptr> failed(workers);
+  auto work = [&](std::size_t w) {
+    try {
+      for (std::size_t i = w; i < m; i += workers)
+        details[i] = p.detail(before[i], r.steps[i].object, r.steps[i].option);
+    } catch (...) {
+      failed[w] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& t : pool) t.join();
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
+  for (std::size_t i = 0; i < m; ++i) {
+    const StepDetail& d = details[i];
     json& js = plan["steps"][i];
     if (d.ok) {
       js["grasp"] = {{"contacts", poly({d.grasp.contact[0], d.grasp.contact[1]})},
@@ -36,7 +63,6 @@ json scene_plan_to_json(const SceneProblem& p, const SolverChoice& choice, const
       js["path_in"] = poly(d.path_in);
       js["path_out"] = poly(d.path_out);
     }
-    removed.add(s.object);
   }
   return plan;
 }

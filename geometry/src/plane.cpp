@@ -66,6 +66,10 @@ void contacts(const Polygon& poly, Point p, Point q, double eps, std::vector<dou
   if (len <= 0) return;
   const std::size_t n = poly.size();
   auto proj = [&](Point x) {
+    // A vertex whose distance to the segment's line, |cross| / len, exceeds
+    // 2 eps is farther than eps from the segment: skip the exact distance
+    // (this is the hot path of the visibility graph's build).
+    if (std::abs(cross(d, x - p)) > 2 * eps * len) return;
     if (dist_point_segment(x, p, q) <= eps) ts.push_back(std::clamp(dot(x - p, d) / (len * len), 0.0, 1.0));
   };
   for (std::size_t i = 0; i < n; ++i) {
@@ -73,7 +77,12 @@ void contacts(const Polygon& poly, Point p, Point q, double eps, std::vector<dou
     proj(a);
     Point e = b - a;
     double den = cross(d, e);
-    if (std::abs(den) > 1e-15 * len * norm(e)) {
+    // |den| > 1e-15 len |e|, with |e| computed only when its bounds
+    // max(|e.x|, |e.y|) <= |e| <= |e.x| + |e.y| do not already decide it.
+    const double ax = std::abs(e.x), ay = std::abs(e.y), lim = 1e-15 * len;
+    const bool crosses = std::abs(den) > lim * (ax + ay) ||
+                         (std::abs(den) > lim * std::max(ax, ay) && std::abs(den) > lim * norm(e));
+    if (crosses) {
       double t = cross(a - p, e) / den;
       double u = cross(a - p, d) / den;
       if (t >= 0 && t <= 1 && u >= 0 && u <= 1) ts.push_back(t);

@@ -26,8 +26,14 @@ std::vector<Point> chain(const Pipeline& p, const std::vector<std::size_t>& pred
 
 }  // namespace
 
+std::vector<int> base_nodes(const Pipeline& p, int k) {
+  std::vector<int> out;
+  for (const BaseCand& bc : p.reach.bases[k]) out.push_back(bc.node);
+  return out;
+}
+
 ExitDists exit_dists(const Pipeline& p, const ObjectSet& R, std::vector<std::vector<std::size_t>>* preds,
-                     Counters& c) {
+                     Counters& c, const std::optional<std::vector<int>>& targets) {
   ExitDists D(p.E);
   if (preds) preds->assign(p.E, {});
   for (int e = 0; e < p.E; ++e) {
@@ -35,7 +41,8 @@ ExitDists exit_dists(const Pipeline& p, const ObjectSet& R, std::vector<std::vec
       D[e].assign(boost::num_vertices(p.vg.g), kInf);
       continue;
     }
-    if (p.vg.dijkstra(p.vg.g, R, static_cast<std::size_t>(p.vg.exit_node[e]), D[e], preds ? &(*preds)[e] : nullptr))
+    if (p.vg.dijkstra(R, static_cast<std::size_t>(p.vg.exit_node[e]), D[e], preds ? &(*preds)[e] : nullptr,
+                      targets ? &*targets : nullptr))
       ++c.dijkstra_runs;
   }
   return D;
@@ -71,7 +78,7 @@ StepDetail realise(const Pipeline& p, const ObjectSet& R, int k, int option, Cou
   if (k < 0 || k >= p.n || R.has(k) || option < 0 || option >= p.E * p.E) return sd;
   const int a = option / p.E, b = option % p.E;
   std::vector<std::vector<std::size_t>> pred;
-  const ExitDists D = exit_dists(p, R, &pred, counters);
+  const ExitDists D = exit_dists(p, R, &pred, counters, base_nodes(p, k));
   double cost;
   const int c = best_base(p, R, D, k, a, b, cost);
   if (c < 0 || !std::isfinite(cost)) return sd;
@@ -85,6 +92,21 @@ StepDetail realise(const Pipeline& p, const ObjectSet& R, int k, int option, Cou
   sd.base = BasePose{bc.grasp, p.vg.nodes[bc.node].p};
   sd.cost = cost;
   return sd;
+}
+
+std::vector<double> point_exit_dists(const Pipeline& p, const ObjectSet& R, const ExitDists& D, Point q) {
+  std::vector<double> out(p.E, kInf);
+  bool blocked = false;
+  if (auto b = p.cs.point_blockers(q, blocked); blocked || !all_removed(b, R)) return out;
+  const VisGraph& vg = p.vg;
+  for (std::size_t v = 0; v < vg.nodes.size(); ++v) {
+    if (!vg.node_free(v, R)) continue;
+    auto b = p.cs.segment_blockers(q, vg.nodes[v].p, blocked, &R);
+    if (blocked || !b.empty()) continue;
+    const double w = dist(q, vg.nodes[v].p);
+    for (int e = 0; e < p.E; ++e) out[e] = std::min(out[e], D[e][v] + w);
+  }
+  return out;
 }
 
 double shortest_path(const Pipeline& p, const ObjectSet& R, Point from, Point to, std::vector<Point>* path,

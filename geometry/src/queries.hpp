@@ -18,9 +18,14 @@
 namespace crp::geo::detail {
 
 // Per exit e: the shortest distance from e's node to every graph node in R.
+// With `targets`, each search stops once those nodes are settled: only their
+// distances (and predecessor chains) are then final.
 using ExitDists = std::vector<std::vector<double>>;
 ExitDists exit_dists(const Pipeline& p, const ObjectSet& R, std::vector<std::vector<std::size_t>>* preds,
-                     Counters& c);
+                     Counters& c, const std::optional<std::vector<int>>& targets = std::nullopt);
+
+// The graph nodes of object k's base poses (every one of its candidates).
+std::vector<int> base_nodes(const Pipeline& p, int k);
 
 // Best base candidate of object k for (enter a, leave b) in state R, or -1.
 int best_base(const Pipeline& p, const ObjectSet& R, const ExitDists& D, int k, int a, int b, double& cost);
@@ -30,6 +35,11 @@ void moves_for(const Pipeline& p, const ObjectSet& R, const ExitDists& D, int k,
 
 // The grasp, base pose and two paths realising option `option` of k in R.
 StepDetail realise(const Pipeline& p, const ObjectSet& R, int k, int option, Counters& c);
+
+// Per exit, the shortest path from point q to the exit's node in state R,
+// given D = exit_dists(R): the least |q v| + D[e][v] over the free nodes v
+// that q sees; kInf where none (or q itself is blocked in R).
+std::vector<double> point_exit_dists(const Pipeline& p, const ObjectSet& R, const ExitDists& D, Point q);
 
 // Shortest path between two free points in R, on a query copy of the graph.
 double shortest_path(const Pipeline& p, const ObjectSet& R, Point from, Point to, std::vector<Point>* path,

@@ -1,11 +1,15 @@
 // The visibility graph of the grown obstacles and its searches (paper
-// Section 3.2), with Boost.Graph's Dijkstra on the state-filtered graph.
+// Section 3.2): Dijkstra on the state-filtered graph, over compressed rows for
+// the shared graph and with Boost.Graph on a query's copy of it.
 #include "visgraph.hpp"
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/graph/filtered_graph.hpp>
 
 #include <cmath>
+#include <functional>
+#include <queue>
+#include <utility>
 
 namespace crp::geo::detail {
 
@@ -97,6 +101,20 @@ void VisGraph::connect(const CSpace& cs) {
       ep.b1 = static_cast<std::uint32_t>(blk.size());
       boost::add_edge(i, j, ep, g);
     }
+  arc_begin.assign(V + 1, 0);
+  for (auto [e, end] = boost::edges(g); e != end; ++e) {
+    ++arc_begin[boost::source(*e, g) + 1];
+    ++arc_begin[boost::target(*e, g) + 1];
+  }
+  for (std::size_t v = 0; v < V; ++v) arc_begin[v + 1] += arc_begin[v];
+  arcs.assign(arc_begin[V], Arc{});
+  std::vector<std::uint32_t> fill(arc_begin.begin(), arc_begin.end() - 1);
+  for (auto [e, end] = boost::edges(g); e != end; ++e) {
+    const EdgeProp& ep = g[*e];
+    const auto u = static_cast<std::uint32_t>(boost::source(*e, g)), v = static_cast<std::uint32_t>(boost::target(*e, g));
+    arcs[fill[u]++] = Arc{v, ep.b0, ep.b1, ep.w};
+    arcs[fill[v]++] = Arc{u, ep.b0, ep.b1, ep.w};
+  }
 }
 
 bool VisGraph::node_free(std::size_t v, const ObjectSet& R) const {
@@ -118,6 +136,52 @@ bool VisGraph::dijkstra(const Graph& graph, const ObjectSet& R, std::size_t src,
                                      .weight_map(boost::get(&EdgeProp::w, graph))
                                      .distance_inf(kInf));
   if (pred) *pred = std::move(pr);
+  return true;
+}
+
+bool VisGraph::dijkstra(const ObjectSet& R, std::size_t src, std::vector<double>& d,
+                        std::vector<std::size_t>* pred, const std::vector<int>* targets) const {
+  const std::size_t V = nodes.size();
+  d.assign(V, kInf);
+  if (pred) {
+    pred->resize(V);
+    for (std::size_t i = 0; i < V; ++i) (*pred)[i] = i;
+  }
+  if (!node_free(src, R)) return false;
+  std::vector<char> done(V, 0);
+  for (std::size_t v = 0; v < V; ++v)
+    if (!all_removed(nodes[v].blockers, R)) done[v] = 1;  // blocked: never entered
+  std::vector<char> wanted;
+  std::size_t left = 0;  // targets not yet settled
+  if (targets) {
+    wanted.assign(V, 0);
+    for (int t : *targets)
+      if (!done[t] && !wanted[t]) wanted[t] = 1, ++left;
+    if (left == 0) return true;
+  }
+  using Item = std::pair<double, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  d[src] = 0.0;
+  open.push({0.0, static_cast<std::uint32_t>(src)});
+  while (!open.empty()) {
+    const auto [du, u] = open.top();
+    open.pop();
+    if (done[u]) continue;  // settled, or a stale entry
+    done[u] = 1;
+    if (targets && wanted[u] && --left == 0) break;
+    for (std::uint32_t a = arc_begin[u]; a < arc_begin[u + 1]; ++a) {
+      const Arc& arc = arcs[a];
+      if (done[arc.to]) continue;
+      const double dv = du + arc.w;
+      if (!(dv < d[arc.to])) continue;
+      bool free = true;
+      for (std::uint32_t i = arc.b0; i < arc.b1 && free; ++i) free = R.has(blk[i]);
+      if (!free) continue;
+      d[arc.to] = dv;
+      if (pred) (*pred)[arc.to] = u;
+      open.push({dv, arc.to});
+    }
+  }
   return true;
 }
 

@@ -45,6 +45,15 @@ struct VisGraph {
   std::vector<int> exit_node;  // per exit: its node, or -1 when static geometry blocks it
   std::vector<int> blk;        // the edges' blocker lists, concatenated
   Graph g;                     // built by connect()
+  // The same edges as g in compressed rows (both directions), built by
+  // connect(): node v's arcs are arcs[arc_begin[v], arc_begin[v + 1]).
+  struct Arc {
+    std::uint32_t to = 0;
+    std::uint32_t b0 = 0, b1 = 0;  // blockers: blk[b0, b1)
+    double w = 0.0;
+  };
+  std::vector<std::uint32_t> arc_begin;
+  std::vector<Arc> arcs;
 
   // Stage 1: one node per exit midpoint.
   void add_exits(const CSpace& cs, const std::vector<Exit>& exits);
@@ -58,11 +67,17 @@ struct VisGraph {
   void connect(const CSpace& cs);
 
   bool node_free(std::size_t v, const ObjectSet& R) const;
-  // Dijkstra in state R from `src` on `graph`: g itself or a query copy of it
-  // whose extra vertices (past nodes.size()) are always free. d gets kInf
-  // where unreachable; false (and all kInf) when src itself is blocked in R.
+  // Dijkstra in state R from `src` on `graph`, a query copy of g whose
+  // extra vertices (past nodes.size()) are always free. d gets kInf where
+  // unreachable; false (and all kInf) when src itself is blocked in R.
   bool dijkstra(const Graph& graph, const ObjectSet& R, std::size_t src, std::vector<double>& d,
                 std::vector<std::size_t>* pred) const;
+  // The same on g itself, over the compressed rows (the oracle's hot path:
+  // every state query runs one per exit). With `targets`, the search stops
+  // once each of them is settled: their d and pred are final, other nodes'
+  // may not be.
+  bool dijkstra(const ObjectSet& R, std::size_t src, std::vector<double>& d, std::vector<std::size_t>* pred,
+                const std::vector<int>* targets = nullptr) const;
   // One ellipse {v : |a - v| + |v - b| <= bound}.
   struct Ellipse {
     Point a, b;

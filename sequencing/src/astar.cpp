@@ -175,7 +175,7 @@ void Search::improve_from(std::uint32_t id, int e) {
   std::vector<Step> steps = path_to(id, e);
   ObjectSet s(n_);
   nodes_.read_key(id, s);
-  if (kit::greedy_rollout(p_, s, e, steps) != kit::RolloutEnd::complete) return;
+  if (kit::greedy_rollout(p_, s, e, steps, nullptr, &budget_) != kit::RolloutEnd::complete) return;
   const double c = plan_cost(p_, steps);
   if (c < ub_) {
     ub_ = c;
@@ -340,7 +340,8 @@ void Search::relax(const Entry& top, const Move& m, int depth) {
 }
 
 // Stopped: the least f on the open list is a proven lower bound. Tries to
-// improve the incumbent by completing the most promising open state greedily.
+// improve the incumbent by completing the most promising open state greedily,
+// when that fits the completion allowance.
 Result Search::finish_stopped(Result r) {
   double lb = std::min(ub_, lost_f_);
   const Entry* best = nullptr;
@@ -348,7 +349,7 @@ Result Search::finish_stopped(Result r) {
     lb = std::min(lb, en.f);
     if (g_of(en.set, exit_of(en)) == en.g && (!best || worse(*best, en))) best = &en;
   }
-  if (best) improve_from(best->set, exit_of(*best));
+  if (best && budget_.can_complete(static_cast<std::uint64_t>(n_))) improve_from(best->set, exit_of(*best));
   r.steps = std::move(incumbent_);
   r.cost = ub_;
   r.lower_bound = std::min(lb, ub_);
@@ -361,12 +362,14 @@ Result Search::finish_stopped(Result r) {
 
 Result Search::run() {
   Result r;
-  if (kit::greedy_rollout(p_, ObjectSet(n_), p_.start(), incumbent_) != kit::RolloutEnd::complete) {
+  const kit::RolloutEnd first = kit::greedy_rollout(p_, ObjectSet(n_), p_.start(), incumbent_, nullptr, &budget_);
+  if (first == kit::RolloutEnd::stopped) return kit::no_plan_in_time(n_);
+  if (first == kit::RolloutEnd::dead_end) {
     r.status = Status::infeasible;  // paper Prop. 1: greedy is stuck iff no plan exists
     r.lower_bound = kInf;
     return r;
   }
-  ub_ = plan_cost(p_, incumbent_);
+  ub_ = kit::steps_cost(incumbent_);
   if (n_ == 0) {
     r.status = Status::optimal;
     r.cost = r.lower_bound = 0.0;
@@ -477,12 +480,11 @@ bool position_irrelevant(const Problem& p) {
   return true;
 }
 
-// Limits for a search started after `spent` expansions and `clock`'s elapsed
-// time of the same run.
-Limits remaining(const Limits& lim, std::uint64_t spent, const kit::Budget& clock) {
+// Limits for a search started after `spent` expansions of the same run (the
+// clock is shared: every search counts from Limits::started).
+Limits remaining(const Limits& lim, std::uint64_t spent) {
   Limits out = lim;
   out.max_expansions = lim.max_expansions - std::min(lim.max_expansions, spent);
-  if (out.time_limit_s != kInf) out.time_limit_s = std::max(0.0, out.time_limit_s - clock.elapsed());
   return out;
 }
 
@@ -490,7 +492,7 @@ Limits remaining(const Limits& lim, std::uint64_t spent, const kit::Budget& cloc
 // optimum is the sum of the components' optima. `spent` expansions were
 // already used by the probe.
 Result solve_components(const Problem& p, const std::vector<std::vector<int>>& comps, const kit::AstarConfig& cfg,
-                        const Limits& limits, std::uint64_t spent, const kit::Budget& clock) {
+                        const Limits& limits, std::uint64_t spent) {
   Result r;
   r.status = Status::optimal;
   r.cost = 0.0;
@@ -498,7 +500,7 @@ Result solve_components(const Problem& p, const std::vector<std::vector<int>>& c
   r.expanded = spent;
   for (const auto& comp : comps) {
     SubProblem sp(p, comp);
-    Result c = Search(sp, cfg, remaining(limits, r.expanded, clock)).run();
+    Result c = Search(sp, cfg, remaining(limits, r.expanded)).run();
     if (c.status == Status::infeasible) {
       Result inf;
       inf.status = Status::infeasible;
@@ -525,7 +527,6 @@ Result solve_components(const Problem& p, const std::vector<std::vector<int>>& c
 Result run_astar(const Problem& p, const kit::AstarConfig& cfg, const RunOptions& opt) {
   if (p.num_exits() > 0xffff) throw InputError("astar: at most 65535 exits are supported");
   std::uint64_t probe_expanded = 0;
-  const kit::Budget clock(opt.limits);  // wall clock from the start, probe included
   if (cfg.clustering && p.num_objects() > 1 && position_irrelevant(p)) {
     // Finding the components can cost far more than an easy search (for a
     // scene, interactions() checks groups through the oracle), so a flat
@@ -540,9 +541,9 @@ Result run_astar(const Problem& p, const kit::AstarConfig& cfg, const RunOptions
       return r0;
     probe_expanded = r0.expanded;
     const auto comps = components(p);
-    if (comps.size() > 1) return solve_components(p, comps, cfg, opt.limits, probe_expanded, clock);
+    if (comps.size() > 1) return solve_components(p, comps, cfg, opt.limits, probe_expanded);
   }
-  Result r = Search(p, cfg, remaining(opt.limits, probe_expanded, clock)).run();
+  Result r = Search(p, cfg, remaining(opt.limits, probe_expanded)).run();
   r.expanded += probe_expanded;
   return r;
 }

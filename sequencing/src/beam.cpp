@@ -191,7 +191,7 @@ Result Beam::finish(Result r, Out out) const {
   r.peak_bytes = peak_bytes_;
   // Stopped inside a layer: the best-ranked state of the last full layer
   // (rank 0: smallest g + remaining bound), completed by the greedy rollout.
-  if (out == Out::stopped) heur::finish_with_rollout(p_, r, path_to(0), budget_.reason());
+  if (out == Out::stopped) heur::finish_with_rollout(p_, r, path_to(0), budget_);
   else heur::set_plan(r, best_plan());
   return r;
 }
@@ -200,6 +200,7 @@ Result Beam::run() {
   Result r;
   r.lower_bound = b_.total;
   for (int layer = 0; layer < n_; ++layer) {
+    budget_.reserve_steps(static_cast<std::uint64_t>(n_ - layer));  // the fallback completes layer `layer`
     Layer next;
     const Out out = expand_layer(next);
     if (out != Out::ok) return finish(std::move(r), out);

@@ -32,10 +32,17 @@ std::uint64_t resident_bytes() {
 }  // namespace
 
 Budget::Budget(const Limits& lim, unsigned clock_every)
-    : lim_(lim), clock_every_(clock_every == 0 ? 1 : clock_every), t0_(std::chrono::steady_clock::now()) {}
+    : lim_(lim),
+      clock_every_(clock_every == 0 ? 1 : clock_every),
+      t0_(lim.started == std::chrono::steady_clock::time_point{} ? std::chrono::steady_clock::now() : lim.started),
+      built_(std::chrono::steady_clock::now()) {}
 
 double Budget::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+}
+
+bool Budget::may_complete() const {
+  return lim_.time_limit_s == kInf || elapsed() < lim_.time_limit_s + kCompletionGrace;
 }
 
 bool Budget::over_caps(std::uint64_t stored, std::uint64_t bytes) {
@@ -58,9 +65,22 @@ bool Budget::hit(std::uint64_t stored, std::uint64_t bytes) {
   const bool tick = checks_++ % clock_every_ == 0;
   if (tick && lim_.max_resident != UINT64_MAX && resident_bytes() >= lim_.max_resident)
     reason_ = "memory-limit";
-  else if (lim_.time_limit_s != kInf && elapsed() >= lim_.time_limit_s)
+  else if (lim_.time_limit_s != kInf && elapsed() + reserve() >= lim_.time_limit_s)
     reason_ = "time-limit";
   return !reason_.empty();
+}
+
+double Budget::reserve() const {
+  if (reserve_steps_ == 0 || expanded_ == 0) return 0.0;
+  const double own = std::chrono::duration<double>(std::chrono::steady_clock::now() - built_).count();
+  return std::min(0.5 * lim_.time_limit_s, own / static_cast<double>(expanded_) * static_cast<double>(reserve_steps_));
+}
+
+bool Budget::can_complete(std::uint64_t steps) const {
+  if (lim_.time_limit_s == kInf) return true;
+  const double own = std::chrono::duration<double>(std::chrono::steady_clock::now() - built_).count();
+  const double rate = expanded_ == 0 ? 0.0 : own / static_cast<double>(expanded_);
+  return elapsed() + rate * static_cast<double>(steps) < lim_.time_limit_s + kCompletionGrace;
 }
 
 bool Budget::spend(std::uint64_t stored, std::uint64_t bytes) {

@@ -37,6 +37,21 @@ class Budget {
   // The time limit alone, for work between expansions (no expansion
   // counted): false, with reason() "time-limit", once it has passed.
   bool in_time();
+  // The completion allowance (docs/solvers.md "Limits and what they
+  // return"): after the time limit a solver may still finish a plan it
+  // holds with the greedy rollout, for at most kCompletionGrace seconds.
+  // False once that has passed too (always true without a time limit).
+  bool may_complete() const;
+  static constexpr double kCompletionGrace = 0.25;
+  // Keeps time for a completion: the time limit counts as reached that many
+  // average expansions (of this budget so far) early, at most half the
+  // limit, so finishing the solver's fallback plan with `steps` rollout
+  // steps still fits (beam and lookahead, whose fallback is a prefix).
+  void reserve_steps(std::uint64_t steps) { reserve_steps_ = steps; }
+  // Whether `steps` more expansions, at this budget's average rate so far,
+  // would end within the completion allowance: an optional improvement at a
+  // stop (astar, dp) is tried only then.
+  bool can_complete(std::uint64_t steps) const;
 
   std::uint64_t expanded() const { return expanded_; }
   bool stopped() const { return !reason_.empty(); }
@@ -46,11 +61,14 @@ class Budget {
 
  private:
   bool hit(std::uint64_t stored, std::uint64_t bytes);
+  double reserve() const;  // seconds kept for reserve_steps()
   bool over_caps(std::uint64_t stored, std::uint64_t bytes);
 
   Limits lim_;
   unsigned clock_every_ = 1;
-  std::chrono::steady_clock::time_point t0_;
+  std::chrono::steady_clock::time_point t0_;     // what the limit counts from (Limits::started)
+  std::chrono::steady_clock::time_point built_;  // this budget's own start, for the expansion rate
+  std::uint64_t reserve_steps_ = 0;
   std::uint64_t expanded_ = 0;
   std::uint64_t checks_ = 0;
   std::string reason_;

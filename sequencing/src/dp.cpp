@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <optional>
 #include <stdexcept>
 
 namespace crp {
@@ -85,6 +86,9 @@ class Dp {
   ObjectSet cur_, next_;
   std::vector<Move> moves_;
   std::uint64_t stored_ = 1, done_bytes_ = 0, peak_ = 0;
+  // Under a time limit the stop's bound model is built first, inside the
+  // limit (a scene's option bounds cost n searches per exit).
+  std::optional<exact::BoundModel> stop_bounds_;
 };
 
 void Dp::open_root() {
@@ -162,9 +166,12 @@ Result Dp::finish_optimal(Result r) const {
 // passes through one of its states and min (J + bound) is a lower bound.
 // The full bound (never below the simple one) is evaluated only where it
 // could still lower the minimum and, under a time limit, only while less
-// than 5% extra time has been used; elsewhere the simple bound stands in.
+// than 5% extra time (and half the completion allowance) has been used;
+// elsewhere the simple bound stands in.
 Result Dp::finish_stopped(Result r, int k, const std::vector<Step>& greedy) const {
-  const exact::BoundModel bounds(p_, exact::kBoundPotentials);
+  std::optional<exact::BoundModel> built;
+  if (!stop_bounds_) built.emplace(p_, exact::kBoundPotentials);
+  const exact::BoundModel& bounds = stop_bounds_ ? *stop_bounds_ : *built;
   const SetTable& layer = layers_[k];
   const double limit = budget_.limits().time_limit_s;
   double lb = kInf, best_f = kInf;
@@ -173,7 +180,9 @@ Result Dp::finish_stopped(Result r, int k, const std::vector<Step>& greedy) cons
   bool full = true;
   ObjectSet s(n_);
   for (std::uint64_t id = 0; id < layer.size(); ++id) {
-    if (full && limit != kInf && (id & 1023) == 0 && budget_.elapsed() > 1.05 * limit) full = false;
+    if (full && limit != kInf && (id & 1023) == 0 &&
+        budget_.elapsed() > std::min(1.05 * limit, limit + kit::Budget::kCompletionGrace / 2))
+      full = false;
     const std::uint64_t* pay = layer.payload(id);
     layer.read_key(id, s);
     const double h0 = bounds.simple(s);
@@ -190,12 +199,12 @@ Result Dp::finish_stopped(Result r, int k, const std::vector<Step>& greedy) cons
     }
   }
   r.steps = greedy;
-  r.cost = plan_cost(p_, greedy);
-  if (best_id >= 0) {
+  r.cost = kit::steps_cost(greedy);
+  if (best_id >= 0 && budget_.can_complete(static_cast<std::uint64_t>(n_ - k))) {
     const auto id = static_cast<std::uint64_t>(best_id);
     layer.read_key(id, s);
     std::vector<Step> steps = backtrack(p_, layers_, s, k, best_e, cost_of(layer.payload(id), best_e));
-    if (kit::greedy_rollout(p_, s, best_e, steps) == kit::RolloutEnd::complete) {
+    if (kit::greedy_rollout(p_, s, best_e, steps, nullptr, &budget_) == kit::RolloutEnd::complete) {
       const double c = plan_cost(p_, steps);
       if (c < r.cost) {
         r.cost = c;
@@ -213,7 +222,9 @@ Result Dp::run() {
   // Feasibility first: by monotonicity, greedy removal of anything available
   // reaches the full set iff some plan exists (paper Prop. 1).
   std::vector<Step> greedy;
-  if (kit::greedy_rollout(p_, ObjectSet(n_), p_.start(), greedy) != kit::RolloutEnd::complete) {
+  const kit::RolloutEnd first = kit::greedy_rollout(p_, ObjectSet(n_), p_.start(), greedy, nullptr, &budget_);
+  if (first == kit::RolloutEnd::stopped) return kit::no_plan_in_time(n_);
+  if (first == kit::RolloutEnd::dead_end) {
     r.status = Status::infeasible;
     r.lower_bound = kInf;
     return r;
@@ -223,6 +234,7 @@ Result Dp::run() {
     r.cost = r.lower_bound = 0.0;
     return r;
   }
+  if (budget_.limits().time_limit_s != kInf) stop_bounds_.emplace(p_, exact::kBoundPotentials);
   open_root();
   int k = 0;  // layers_[k] is complete
   for (; k < n_; ++k) {

@@ -21,7 +21,7 @@ Result run_greedy(const Problem& p, const kit::GreedyConfig&, const RunOptions& 
   const kit::RolloutEnd end = kit::greedy_rollout(p, ObjectSet(n), p.start(), steps, &budget);
   r.expanded = budget.expanded();
   if (end == kit::RolloutEnd::stopped) {
-    heur::finish_with_rollout(p, r, std::move(steps), budget.reason());
+    heur::finish_with_rollout(p, r, std::move(steps), budget);
   } else if (end == kit::RolloutEnd::dead_end) {  // no plan exists (Prop. 1)
     heur::set_infeasible(r);
   } else {

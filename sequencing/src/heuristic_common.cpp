@@ -39,16 +39,18 @@ void set_unknown(Result& r, const std::string& reason) {
   r.stop_reason = reason;
 }
 
-void finish_with_rollout(const Problem& p, Result& r, std::vector<Step> prefix, const std::string& reason) {
+void finish_with_rollout(const Problem& p, Result& r, std::vector<Step> prefix, const Budget& budget) {
   ObjectSet removed(p.num_objects());
   int exit = p.start();
   for (const Step& s : prefix) {
     removed.add(s.object);
     exit = s.leave;
   }
-  if (kit::greedy_rollout(p, removed, exit, prefix) == kit::RolloutEnd::complete) set_plan(r, std::move(prefix));
-  else set_infeasible(r);
-  r.stop_reason = reason;
+  const kit::RolloutEnd end = kit::greedy_rollout(p, removed, exit, prefix, nullptr, &budget);
+  if (end == kit::RolloutEnd::complete) set_plan(r, std::move(prefix));
+  else if (end == kit::RolloutEnd::dead_end) set_infeasible(r);
+  else set_unknown(r, budget.reason());
+  r.stop_reason = budget.reason();
 }
 
 bool open_result(Result& r, const CheapestBound& b) {

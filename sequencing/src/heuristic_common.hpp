@@ -45,7 +45,9 @@ void set_unknown(Result& r, const std::string& reason);
 // steps, no search), so that a limit still returns a plan (docs/solvers.md,
 // "Limits and what they return"): status feasible with `reason` as the
 // stop_reason, or infeasible when the rollout meets a dead end (Prop. 1).
-void finish_with_rollout(const Problem& p, Result& r, std::vector<Step> prefix, const std::string& reason);
+// The rollout runs within the budget's completion allowance; past it the
+// status is unknown (no plan), with the budget's reason.
+void finish_with_rollout(const Problem& p, Result& r, std::vector<Step> prefix, const Budget& budget);
 
 // The common opening: the sum-of-cheapest bound as the proven lower bound,
 // and infeasible at once when some object can never be removed. Returns

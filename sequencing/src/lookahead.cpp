@@ -119,13 +119,14 @@ Result run_lookahead(const Problem& p, const kit::LookaheadConfig& cfg, const Ru
   steps.reserve(n);
   for (int done = 0; done < n; ++done) {
     hz.depth = std::min(k, n - done);
+    budget.reserve_steps(static_cast<std::uint64_t>(n - done));  // the fallback completes `steps`
     hz.best = kInf;
     hz.best_first = -1;
     hz.dfs(0, exit, 0.0);
     if (hz.out != Horizon::Out::ok) {
       r.expanded = budget.expanded();
       if (hz.out == Horizon::Out::dead_end) heur::set_infeasible(r);
-      else heur::finish_with_rollout(p, r, std::move(steps), budget.reason());
+      else heur::finish_with_rollout(p, r, std::move(steps), budget);
       return r;
     }
     const heur::Candidate c = hz.level[0][hz.best_first];

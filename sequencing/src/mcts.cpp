@@ -232,7 +232,7 @@ Result Mcts::finish(Out out) {
     heur::set_plan(r, best_steps_);
     if (out == Out::stopped) r.stop_reason = budget_.reason();
   } else if (out == Out::stopped) {  // stopped before the first complete plan: the walk so far, completed
-    heur::finish_with_rollout(p_, r, steps_, budget_.reason());
+    heur::finish_with_rollout(p_, r, steps_, budget_);
   } else {
     heur::set_unknown(r, "iteration-limit");
   }

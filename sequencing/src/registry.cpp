@@ -116,8 +116,7 @@ Result out_of_memory(const Problem& p) {
     return r;
   }
   r.status = Status::feasible;
-  r.cost = 0.0;
-  for (const Step& s : steps) r.cost += s.cost;
+  r.cost = kit::steps_cost(steps);
   r.steps = std::move(steps);
   return r;
 }
@@ -126,14 +125,15 @@ Result out_of_memory(const Problem& p) {
 
 Result solve(const Problem& p, const SolverChoice& choice, const RunOptions& opt) {
   if (!choice.info) throw UsageError("no solver chosen");
-  auto t0 = std::chrono::steady_clock::now();
+  RunOptions o = opt;
+  if (o.limits.started == std::chrono::steady_clock::time_point{}) o.limits.started = std::chrono::steady_clock::now();
   Result r;
   try {
-    r = choice.info->run(p, choice.params, opt);
+    r = choice.info->run(p, choice.params, o);
   } catch (const std::bad_alloc&) {
     r = out_of_memory(p);
   }
-  r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - o.limits.started).count();
   return r;
 }
 

@@ -33,12 +33,13 @@ std::uint64_t rollout_bytes(int n) {
 }
 
 RolloutEnd greedy_rollout(const Problem& p, ObjectSet removed, int exit, std::vector<Step>& steps,
-                          Budget* budget) {
+                          Budget* budget, const Budget* deadline) {
   const int n = p.num_objects();
   const std::uint64_t bytes = budget ? rollout_bytes(n) : 0;
   std::vector<Move> moves;
   for (int left = n - removed.count(); left > 0; --left) {
     if (budget && !budget->spend(1, bytes)) return RolloutEnd::stopped;
+    if (deadline && !deadline->may_complete()) return RolloutEnd::stopped;
     moves.clear();
     p.available(removed, moves);
     bool found = false;
@@ -55,6 +56,22 @@ RolloutEnd greedy_rollout(const Problem& p, ObjectSet removed, int exit, std::ve
     exit = best.move.leave;
   }
   return RolloutEnd::complete;
+}
+
+double steps_cost(const std::vector<Step>& steps) {
+  double total = 0.0;
+  for (const Step& s : steps) total += s.cost;
+  return total;
+}
+
+Result no_plan_in_time(int n) {
+  Result r;
+  r.status = Status::unknown;
+  r.lower_bound = 0.0;
+  r.stop_reason = "time-limit";
+  r.stored = 1;
+  r.peak_bytes = rollout_bytes(n);
+  return r;
 }
 
 }  // namespace crp::kit

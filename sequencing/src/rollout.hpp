@@ -40,8 +40,20 @@ std::uint64_t rollout_bytes(int n);
 // move in `before` order, appending its step to `steps`, until every object
 // is gone (complete) or nothing is available (dead_end). With a budget, each
 // step first spends one expansion holding one state of rollout_bytes(n)
-// bytes; a refused spend ends the rollout (stopped).
+// bytes; a refused spend ends the rollout (stopped). With a deadline, a
+// completion outside any budget, each step first checks that the
+// deadline's completion allowance (Budget::may_complete) has not passed.
 RolloutEnd greedy_rollout(const Problem& p, ObjectSet removed, int exit, std::vector<Step>& steps,
-                          Budget* budget = nullptr);
+                          Budget* budget = nullptr, const Budget* deadline = nullptr);
+
+// The cost of a plan greedy_rollout made from the start: its step costs
+// summed in order, the same additions plan_cost() repeats through the oracle
+// (which, on a scene, would query every state again).
+double steps_cost(const std::vector<Step>& steps);
+
+// The answer of an exact solver whose first rollout did not finish within
+// the completion allowance (an oracle too slow for the time limit): status
+// unknown, no plan, lower bound 0, stop_reason time-limit.
+Result no_plan_in_time(int n);
 
 }  // namespace crp::kit

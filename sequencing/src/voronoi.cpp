@@ -128,18 +128,15 @@ struct Tour {
 // inner runs; states and bytes cap each inner run's peak. The first limit an
 // inner run reports stops the search.
 struct Shared {
+  explicit Shared(const Limits& l) : lim(l), clock(l) {}
   Limits lim;
-  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  kit::Budget clock;  // only its clock: the run's elapsed time and completion allowance
   std::uint64_t expanded = 0, stored = 0, peak_bytes = 0;
   std::string stop_reason;
 
   RunOptions for_inner(RunOptions opt) const {
     opt.limits = lim;
     if (lim.max_expansions != UINT64_MAX) opt.limits.max_expansions = lim.max_expansions - expanded;
-    if (std::isfinite(lim.time_limit_s)) {
-      const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      opt.limits.time_limit_s = std::max(0.0, lim.time_limit_s - used);
-    }
     return opt;
   }
   void account(const Result& r) {
@@ -206,8 +203,7 @@ Result run_voronoi(const Problem& p, const kit::VoronoiConfig& cfg, const RunOpt
   std::vector<std::vector<int>> region(p.num_exits());
   for (int k = 0; k < p.num_objects(); ++k) region[owner[k]].push_back(k);
 
-  Shared sh;
-  sh.lim = opt.limits;
+  Shared sh(opt.limits);
   std::vector<int> order(p.num_exits());
   std::iota(order.begin(), order.end(), 0);
   Tour best;
@@ -231,16 +227,17 @@ Result run_voronoi(const Problem& p, const kit::VoronoiConfig& cfg, const RunOpt
     r.deferred = best.deferred;
   } else if (!sh.stop_reason.empty()) {
     // Stopped by a limit before any tour was complete: the greedy rollout
-    // from the start, outside the budget (docs/solvers.md, "Limits and what
-    // they return"); a dead end proves that no plan exists (Proposition 1).
+    // from the start, outside the budget but within the completion
+    // allowance (docs/solvers.md, "Limits and what they return"); a dead
+    // end proves that no plan exists (Proposition 1).
     std::vector<Step> steps;
-    if (kit::greedy_rollout(p, ObjectSet(p.num_objects()), p.start(), steps) == kit::RolloutEnd::complete) {
+    const kit::RolloutEnd end = kit::greedy_rollout(p, ObjectSet(p.num_objects()), p.start(), steps, nullptr, &sh.clock);
+    if (end == kit::RolloutEnd::complete) {
       r.status = Status::feasible;
-      r.cost = 0.0;
-      for (const Step& s : steps) r.cost += s.cost;
+      r.cost = kit::steps_cost(steps);
       r.steps = std::move(steps);
     } else {
-      r.status = Status::infeasible;
+      r.status = end == kit::RolloutEnd::dead_end ? Status::infeasible : Status::unknown;
     }
   } else {
     // Without a limit, an inner method that finds no plan for the final

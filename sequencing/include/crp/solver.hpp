@@ -6,6 +6,7 @@
 
 #include <crp/problem.hpp>
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -56,6 +57,11 @@ struct Limits {
   std::uint64_t max_bytes = default_max_memory();     // cap on the solver's own tables (counted)
   std::uint64_t max_resident = default_max_memory();  // cap on the process's resident memory (measured)
   std::uint64_t max_expansions = UINT64_MAX;  // counted budget (deterministic)
+  // The instant time_limit_s and Result::time_s count from; unset (the
+  // epoch), solve() sets it to its own start. The CLI sets it to the
+  // command's start, so reading the input and building a scene's oracle
+  // count too; runs inside a solver inherit it.
+  std::chrono::steady_clock::time_point started{};
 };
 
 struct RunOptions {
