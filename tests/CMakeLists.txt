@@ -7,6 +7,7 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # geometry/test_visgraph.cpp reads geometry/src headers
 
 add_library(crp_catch_main STATIC main.cpp)
 target_link_libraries(crp_catch_main PUBLIC Catch2::Catch2)
@@ -51,8 +52,8 @@ crp_test(test_geometry geometry
   SOURCES geometry/test_clusters.cpp geometry/test_generate.cpp geometry/test_generate_large.cpp
           geometry/test_grasp_windows.cpp geometry/test_manifest_scenes.cpp geometry/test_oracle.cpp
           geometry/test_limits.cpp geometry/test_oracle_stages.cpp geometry/test_paths.cpp geometry/test_scene.cpp
-          geometry/test_voronoi.cpp
-  LIBS crp_geometry)
+          geometry/test_visgraph.cpp geometry/test_voronoi.cpp
+  LIBS crp_geometry Eigen3::Eigen Boost::boost)  # Eigen, Boost.Graph: the white-box search test
 crp_test(test_geometry_cli geometry SOURCES geometry/test_cli_scene.cpp LIBS nlohmann_json::nlohmann_json CLI)
 
 crp_test(test_reduction reduction SOURCES reduction/reduce_test.cpp reduction/scene_test.cpp

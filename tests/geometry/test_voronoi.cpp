@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 using namespace crp;
 using namespace crp::geo;
 using namespace crp::geo::test;
@@ -64,6 +66,49 @@ TEST_CASE("voronoi: geodesic regions, each cleared through its own exit", "[voro
   const auto plan = scene_plan_to_json(p, parse_solver_spec("voronoi"), RunOptions{}, r);
   CHECK(plan["deferred"] == 0);
   CHECK(plan["params"]["inner"] == "greedy");
+}
+
+// The regions come from one search per exit (geometry/src/oracle.cpp); the
+// definition is the least geodesic distance() from each exit's midpoint to
+// the object's centroid with every object removed, Euclidean where the disc
+// cannot reach it, ties to the lower exit.
+TEST_CASE("voronoi: the regions are the argmin of distance() on generated scenes", "[voronoi]") {
+  int objects = 0, far = 0;
+  for (const char* setting : {"SRN", "CAO"})
+    for (int exits = 2; exits <= 4; ++exits) {
+      SceneGenSpec g;
+      g.setting = setting;
+      g.objects = 18;
+      g.exits = exits;
+      g.seed = 40 + static_cast<std::uint64_t>(exits);
+      g.obstacles = 4;  // walls between centroids and exits
+      const SceneProblem p(generate_scene(g));
+      const Scene& s = p.scene();
+      ObjectSet all(p.num_objects());
+      for (int k = 0; k < p.num_objects(); ++k) all.add(k);
+      const std::vector<int> regions = p.exit_regions();
+      REQUIRE(static_cast<int>(regions.size()) == p.num_objects());
+      for (int k = 0; k < p.num_objects(); ++k) {
+        Point c{0, 0};
+        for (const Point& v : s.objects[k].shape) c = {c.x + v.x, c.y + v.y};
+        const double nv = static_cast<double>(s.objects[k].shape.size());
+        c = {c.x / nv, c.y / nv};
+        int best = 0;
+        double bd = kInf;
+        for (int e = 0; e < p.num_exits(); ++e) {
+          const Point m = s.exits[e].mid();
+          double d = p.distance(all, m, c);
+          if (!std::isfinite(d)) d = std::hypot(c.x - m.x, c.y - m.y);
+          if (d < bd) bd = d, best = e;
+        }
+        INFO(setting << " exits " << exits << " object " << k);
+        CHECK(regions[k] == best);
+        far += best != 0;
+        ++objects;
+      }
+    }
+  CHECK(objects == 2 * 3 * 18);
+  CHECK(far > objects / 4);  // the regions are not all the first exit
 }
 
 TEST_CASE("voronoi: an object waiting for another region is deferred and counted", "[voronoi]") {

@@ -20,6 +20,7 @@
 #include "solve_helpers.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <new>
 #include <string>
 
@@ -101,6 +102,60 @@ TEST_CASE("the budget checks expansions, states, bytes and time, in that order, 
   kit::Budget t(now, 256);
   CHECK_FALSE(t.spend());
   CHECK(t.reason() == "time-limit");
+}
+
+// Limits::started in the past stands for time spent before the solver (the
+// CLI's reading and oracle build). The margins are tens of seconds, so each
+// check is decided whatever the machine's speed.
+TEST_CASE("the time limit counts from Limits::started; completions get a bounded allowance") {
+  using std::chrono::seconds;
+  Limits lim;
+  lim.started = std::chrono::steady_clock::now() - seconds(100);
+  lim.time_limit_s = 50.0;
+  kit::Budget late(lim);
+  CHECK(late.elapsed() >= 100.0);
+  CHECK_FALSE(late.may_complete());  // 100 s spent: far past 50 s + the allowance
+  CHECK_FALSE(late.spend());
+  CHECK(late.reason() == "time-limit");
+
+  lim.time_limit_s = 1000.0;
+  kit::Budget early(lim);
+  CHECK(early.may_complete());
+  CHECK(early.can_complete(1'000'000));  // no expansion yet: no rate, nothing to reserve
+  // Reserving time for a completion of very many steps counts the limit as
+  // reached early (by at most half of it: 100 + 500 >= 1000 is false, so
+  // the second spend still passes; a 150 s limit is met).
+  CHECK(early.spend());
+  early.reserve_steps(1'000'000'000'000ull);
+  CHECK(early.spend());
+  lim.time_limit_s = 150.0;
+  kit::Budget tight(lim);
+  CHECK(tight.spend());  // the rate needs one expansion
+  CHECK(tight.spend());
+  tight.reserve_steps(1'000'000'000'000ull);
+  CHECK_FALSE(tight.spend());  // 100 s + 75 s reserved >= 150 s
+  CHECK(tight.reason() == "time-limit");
+  CHECK(tight.may_complete());  // the allowance itself is not reserved against
+  CHECK_FALSE(tight.can_complete(1'000'000'000'000ull));
+}
+
+TEST_CASE("a limit already spent before the solve: every solver stops, none runs on") {
+  const Instance in = kit_instance();
+  const AbstractProblem p(in);
+  Limits lim;
+  lim.started = std::chrono::steady_clock::now() - std::chrono::seconds(60);
+  lim.time_limit_s = 30.0;
+  for (const auto& info : solver_registry()) {
+    INFO(info.name);
+    const Result r = solve_with(p, info.name, lim);
+    // Past the limit and its completion allowance before anything ran: no
+    // plan can be finished in time, so no solver returns one.
+    CHECK(r.status == Status::unknown);
+    CHECK(r.steps.empty());
+    CHECK(r.stop_reason == "time-limit");
+    CHECK(r.time_s >= 60.0);  // time_s counts from Limits::started too
+    CHECK(r.expanded == 0);
+  }
 }
 
 TEST_CASE("every limit stops every registered solver with its stop_reason and a sane result") {
