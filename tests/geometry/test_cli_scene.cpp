@@ -48,6 +48,9 @@ TEST_CASE("crp scene gen, solve and render", "[cli]") {
     sum += st["cost"].get<double>();
   }
   CHECK(sum == Approx(p["cost"].get<double>()));
+  // The run's time counts from the command's start, so the oracle's build
+  // is part of it (docs/solvers.md, "Limits and what they return").
+  CHECK(p["time_s"].get<double>() >= p["oracle"]["build_s"].get<double>());
   REQUIRE(run("scene render " + scene + " " + plan + " -o " + png) == 0);
   CHECK(std::filesystem::file_size(png) > 1000);
   CHECK_FALSE(p.contains("execution_time_s"));
