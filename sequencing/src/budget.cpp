@@ -70,17 +70,20 @@ bool Budget::hit(std::uint64_t stored, std::uint64_t bytes) {
   return !reason_.empty();
 }
 
-double Budget::reserve() const {
-  if (reserve_steps_ == 0 || expanded_ == 0) return 0.0;
+double Budget::seconds_per_expansion() const {
+  if (expanded_ == 0) return 0.0;
   const double own = std::chrono::duration<double>(std::chrono::steady_clock::now() - built_).count();
-  return std::min(0.5 * lim_.time_limit_s, own / static_cast<double>(expanded_) * static_cast<double>(reserve_steps_));
+  return own / static_cast<double>(expanded_);
+}
+
+double Budget::reserve() const {
+  if (reserve_steps_ == 0) return 0.0;
+  return std::min(0.5 * lim_.time_limit_s, seconds_per_expansion() * static_cast<double>(reserve_steps_));
 }
 
 bool Budget::can_complete(std::uint64_t steps) const {
   if (lim_.time_limit_s == kInf) return true;
-  const double own = std::chrono::duration<double>(std::chrono::steady_clock::now() - built_).count();
-  const double rate = expanded_ == 0 ? 0.0 : own / static_cast<double>(expanded_);
-  return elapsed() + rate * static_cast<double>(steps) < lim_.time_limit_s + kCompletionGrace;
+  return elapsed() + seconds_per_expansion() * static_cast<double>(steps) < lim_.time_limit_s + kCompletionGrace;
 }
 
 bool Budget::spend(std::uint64_t stored, std::uint64_t bytes) {

@@ -61,7 +61,8 @@ class Budget {
 
  private:
   bool hit(std::uint64_t stored, std::uint64_t bytes);
-  double reserve() const;  // seconds kept for reserve_steps()
+  double seconds_per_expansion() const;  // this budget's average so far (0 before the first)
+  double reserve() const;                // seconds kept for reserve_steps()
   bool over_caps(std::uint64_t stored, std::uint64_t bytes);
 
   Limits lim_;
