@@ -61,7 +61,7 @@ void add_bench(CLI::App& root, int* exit_code) {
   sub->add_option("--time-limit", a->time_limit, "wall-clock limit per solver run, seconds")->capture_default_str();
   sub->add_option("--max-gib", a->max_gib, "memory cap of each solver's tables, GiB")->capture_default_str();
   sub->add_option("--sizes", a->sizes, "object counts (default 10 20 30 40 60)");
-  sub->add_option("--exact", a->exact, "exact solvers to compare, the first as reference (default: every exact solver of `crp solvers`)");
+  sub->add_option("--exact", a->exact, "exact solvers to compare by name (no parameters), the first as reference (default: every exact solver of `crp solvers`)");
   sub->add_option("-o,--output", a->out, "also write the markdown table here");
   sub->add_flag("--gadgets", a->gadgets, "also run the exact solvers on the reduction's gadget instances");
   add_bench_lmcut(*sub, exit_code);

@@ -15,7 +15,8 @@ struct Run {
 };
 
 // The exact solvers to compare: `names`, or every exact solver of the
-// registry in its order; UsageError for an unknown or a heuristic one.
+// registry in its order; UsageError for an unknown or a heuristic one, and
+// for a name with parameters ("astar:balance=0": every run uses defaults).
 std::vector<const SolverInfo*> exact_solvers(const std::vector<std::string>& names);
 
 // "k/n" solved.

@@ -28,6 +28,10 @@ std::vector<const SolverInfo*> exact_solvers(const std::vector<std::string>& nam
   for (const auto& n : names) {
     const SolverChoice c = parse_solver_spec(n);
     if (!c.info->exact) throw UsageError("bench: '" + n + "' is not an exact solver");
+    // The table and the runs know solvers by name: a parameter would be
+    // dropped without a word, so it is refused.
+    if (n != c.info->name)
+      throw UsageError("bench: --exact takes solver names only, not parameters: '" + n + "'");
     out.push_back(c.info);
   }
   if (out.empty()) throw UsageError("bench: no exact solver to compare");

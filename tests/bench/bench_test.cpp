@@ -76,6 +76,8 @@ TEST_CASE("crp bench: exact solvers from the caller and a heuristic refused") {
   CHECK(has(log.str(), "gadget vars=4 clauses=4"));
   spec.exact = {"greedy"};
   CHECK_THROWS_AS(crp::bench::run_abstract(spec, log), crp::UsageError);
+  spec.exact = {"astar:balance=0"};  // parameters would be dropped: refused
+  CHECK_THROWS_AS(crp::bench::run_abstract(spec, log), crp::UsageError);
   spec.exact = {};
   spec.seeds = 0;
   CHECK_THROWS_AS(crp::bench::run_abstract(spec, log), crp::UsageError);
