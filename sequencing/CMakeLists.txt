@@ -13,6 +13,7 @@ add_library(crp_sequencing STATIC
   src/greedy.cpp
   src/heuristic_common.cpp
   src/landmarks.cpp
+  src/key_routes.cpp
   src/lookahead.cpp
   src/mcts.cpp
   src/plan.cpp

@@ -43,7 +43,7 @@ crp_test(test_instances instances
 crp_test(test_instances_cli instances SOURCES instances/mpsat_cli_test.cpp LIBS crp_mpsat CLI)
 
 crp_test(test_sequencing sequencing
-  SOURCES sequencing/astar_test.cpp sequencing/balance_test.cpp sequencing/bound_test.cpp sequencing/clustering_test.cpp sequencing/conformance_test.cpp
+  SOURCES sequencing/astar_test.cpp sequencing/balance_test.cpp sequencing/bound_test.cpp sequencing/key_routes_test.cpp sequencing/clustering_test.cpp sequencing/conformance_test.cpp
           sequencing/dp_test.cpp sequencing/foundation_test.cpp sequencing/greedy_trap_test.cpp
           sequencing/heuristics_test.cpp sequencing/kit_test.cpp sequencing/manifest_test.cpp
   LIBS crp_sequencing)

@@ -22,7 +22,7 @@ struct GreedyConfig {};
 inline ParamTable<GreedyConfig> greedy_params() { return {}; }
 
 struct AstarConfig {
-  int bound = 3;             // docs/solvers.md "Bounds": 0 simple, 1 exits, 2 + potentials, 3 + landmarks
+  int bound = 4;             // docs/solvers.md "Bounds": 0 simple, 1 exits, 2 + potentials, 3 + landmarks, 4 + key routes
   int ascent = 24;           // bound 2: supergradient steps per expanded set
   bool free_removal = true;  // docs/solvers.md "Free-removal rule"
   bool dominance = true;
@@ -32,10 +32,11 @@ struct AstarConfig {
 inline ParamTable<AstarConfig> astar_params() {
   using C = AstarConfig;
   return {
-      param(&C::bound, "bound", 0, 3,
+      param(&C::bound, "bound", 0, 4,
             "0: sum of cheapest options; 1: also the exit-visiting bound (|E| <= 5); "
             "2: also that bound on costs reduced by exit potentials; "
-            "3: also requirement landmarks (LM-cut on the options' excess costs)"),
+            "3: also requirement landmarks (LM-cut on the options' excess costs); "
+            "4: also key routes (a few objects followed in order, landmarks per class)"),
       param(&C::ascent, "ascent", 0, 1000, "bound 2: ascent steps on the potentials per expanded set"),
       param(&C::free_removal, "free_removal", 0, 1, "1: apply the free-removal rule (docs/solvers.md)"),
       param(&C::dominance, "dominance", 0, 1, "1: prune (S,e) dominated by (S,e') with g' + travel*(e',e) <= g"),

@@ -92,8 +92,58 @@ class SetTable {
 // still admissible) and S's sums minus k's terms.
 //  - landmarks (level 3): level 2, plus on the plain view the requirement
 //    landmarks of V (class Landmarks below), also with a single exit.
+//  - key routes (level 4): level 3, plus on the plain view a route bound
+//    that follows a few key objects exactly (class KeyRoutes below).
 inline constexpr int kMaxBoundExits = 5;
-inline constexpr int kBoundSimple = 0, kBoundExits = 1, kBoundPotentials = 2, kBoundLandmarks = 3;
+inline constexpr int kBoundSimple = 0, kBoundExits = 1, kBoundPotentials = 2, kBoundLandmarks = 3, kBoundKeys = 4;
+
+// The class of a requirement bound of object k for the key routes' split:
+// 0 if it names a requirement (another object of 0..n-1), 1 if it names none.
+inline int requirement_class(const RequirementBound& rb, int k, int n) {
+  for (int r : rb.requires_)
+    if (r >= 0 && r < n && r != k) return 0;
+  return 1;
+}
+
+// ------------------------------------------------------------ KeyRoutes ---
+// Level 4 (key_routes.cpp, docs/solvers.md "Key routes"). The exit-visiting
+// walk forgets when things happen: the reduction's gray objects wait at M
+// for a clause that is cheap only at L, so the robot must come back, and a
+// cap taken by its outer handle sends it to L once more. A key route keeps a
+// few key objects exact: from exit x, remove every key not yet gone, each by
+// one of its requirement bounds (full cost, its requirements among the keys
+// gone first, other requirements dropped), and visit every exit of V, on
+// travel* plus the non-key jumps of G_V (all objects': more edges only
+// shorten routes). The least cost is tabulated once per (class, V, keys
+// gone, x) by a dynamic programme over (keys gone, exits visited, robot
+// exit), whose every step adds a key or a visited exit. With a split key,
+// class c allows it only its bounds of requirement_class c.
+class KeyRoutes {
+ public:
+  static constexpr int kMaxKeys = 6;
+  KeyRoutes() = default;
+  // t: travel*; opts: every object's bounds; rbs: their requirement bounds;
+  // m[k * 2^|E| + V]: k's cheapest bound entering V (kInf: none).
+  KeyRoutes(const std::vector<std::vector<double>>& t, const std::vector<std::vector<OptionBound>>& opts,
+            const std::vector<std::vector<RequirementBound>>& rbs, const std::vector<double>& m, std::vector<int> keys,
+            int split);
+  bool active() const { return !keys_.empty(); }
+  const std::vector<int>& keys() const { return keys_; }
+  int key_of(int object) const { return key_of_.empty() ? -1 : key_of_[object]; }
+  const std::vector<int>& key_of_all() const { return key_of_; }
+  int split_object() const { return split_ < 0 ? -1 : keys_[split_]; }
+  int classes() const { return split_ < 0 ? 1 : 2; }
+  // The least route cost from exit x in V with the keys of mask `gone`
+  // removed (bit i: keys()[i]); kInf when none exists.
+  double route(int cls, int v, unsigned gone, int x) const {
+    return q_[((static_cast<std::size_t>(cls) * subsets_ + v) * (1u << keys_.size()) + gone) * e_ + x];
+  }
+
+ private:
+  int e_ = 0, subsets_ = 0, split_ = -1;
+  std::vector<int> keys_, key_of_;
+  std::vector<double> q_;
+};
 
 // ------------------------------------------------------------ Landmarks ---
 // LM-cut on the delete-free task of one exit set V (landmarks.cpp, docs/
@@ -102,32 +152,43 @@ inline constexpr int kBoundSimple = 0, kBoundExits = 1, kBoundPotentials = 2, kB
 // remaining requirements as preconditions and cost c - m_k(V) (a loop) or 0
 // (a jump, whose excess the walk already spends). The value is added to the
 // exit-visiting bound of V; kInf means no plan visits exactly V.
+// With key routes (level 4) the task has a variant per class c: the keys'
+// actions cost 0 (the key route pays their full cost) and the split key keeps
+// only its requirement bounds of class c (requirement_class).
 class Landmarks {
  public:
   static constexpr int kMaxCuts = 4096;
   Landmarks() = default;
-  explicit Landmarks(const Problem& p);
+  // rbs: every object's requirement bounds (Problem::requirement_bounds).
+  explicit Landmarks(const std::vector<std::vector<RequirementBound>>& rbs);
   // false when no requirement bound names a requirement (the value is 0).
   bool active() const { return any_requirement_; }
+  // The key routes' variants: key_of[k] >= 0 marks a key; split: the split
+  // key's object id, or -1.
+  void set_keys(const std::vector<int>& key_of, int split);
   // rem: the remaining objects; mk[i]: rem[i]'s cheapest bound entering V.
   // drop[i] gets the weight of the cuts holding an action of rem[i]: with
   // rem[i] removed next, bound - drop[i] is still admissible. On kInf,
   // drop[i] is kInf for the objects the task cannot remove and 0 for the
-  // rest (removing one of the rest keeps the task unsolvable).
-  double bound(const int* rem, int nrem, int v, const double* mk, double* drop) const;
+  // rest (removing one of the rest keeps the task unsolvable). cls: -1 the
+  // plain task, else the key variant of class cls.
+  double bound(const int* rem, int nrem, int v, const double* mk, double* drop, int cls = -1) const;
 
  private:
   struct Act {
     int enter, leave;
     double cost;
     int req_begin, req_end;  // into reqs_
+    int cls;                 // requirement_class of the bound
   };
-  void build_task(const int* rem, int nrem, int v, const double* mk) const;
+  void build_task(const int* rem, int nrem, int v, const double* mk, int cls) const;
   double hmax(int nrem) const;
   double one_cut(int nrem, double* drop) const;
 
   int n_ = 0;
   bool any_requirement_ = false;
+  std::vector<int> key_of_;
+  int split_ = -1;
   std::vector<std::vector<Act>> acts_;
   std::vector<int> reqs_;
   // Scratch of one call (the model serves one search at a time).
@@ -155,12 +216,26 @@ struct BoundFrame {
   std::uint64_t landmark_frames = 0;  // prepared frames where some V's landmark part was not 0
   double lm[kSubsets] = {};
   std::vector<double> lm_drop;  // [v * n + k]; sized once per frame
+  // Level 4, plain view: key_slots classes in use (0: no key remains, the
+  // term is off), the keys gone, the remaining keys' sum of m_k(V) (taken out
+  // of sum[0]), and per class the key variant's landmark value and weights.
+  int key_slots = 0;
+  unsigned keys_gone = 0;
+  double key_sum[kSubsets] = {};
+  double key_lm[2][kSubsets] = {};
+  std::vector<double> key_drop;  // [(c * kSubsets + v) * n + k]
 };
 
 class BoundModel {
  public:
   // `ascent`: supergradient steps on the potentials per prepared set.
   BoundModel(const Problem& p, int level, int ascent = 24);
+  // Level 4: the key routes in use (none when the choice at construction
+  // found no key set that raises the root's bound). Tests may impose keys
+  // (object ids, at most KeyRoutes::kMaxKeys) and a split key (an object of
+  // `keys`, or -1).
+  const KeyRoutes& key_routes() const { return keys_; }
+  void set_keys(std::vector<int> keys, int split);
   // Level 3 only: stop computing the landmarks (dropping a term of a sum of
   // admissible parts keeps the bound admissible).
   void drop_landmarks() { use_landmarks_ = false; }
@@ -190,6 +265,11 @@ class BoundModel {
   double reduced_min_in(int k, const double* pi, int v) const;
   void fill_view(const int* rem, int nrem, int view, BoundFrame& f) const;
   void fill_landmarks(const int* rem, int nrem, BoundFrame& f) const;
+  void fill_keys(const ObjectSet& removed, const int* rem, int nrem, BoundFrame& f) const;
+  double key_term(const BoundFrame& f, int v, int exit, unsigned gone, double h1, double nonkey, int object,
+                  int enter) const;
+  void choose_keys(int start);
+  double key_root_value(const std::vector<int>& keys, int split, int start, bool with_landmarks);
 
   int n_ = 0, e_ = 1, level_ = 0, ascent_ = 24;
   double scale_ = 0.0;  // the largest travel*: the ascent's step unit
@@ -200,6 +280,9 @@ class BoundModel {
   std::vector<double> free_thr_;
   Landmarks lm_;
   bool use_landmarks_ = false;
+  std::vector<std::vector<RequirementBound>> rbs_;  // level >= 3: every object's requirement bounds
+  std::vector<double> m_plain_;                     // [k * 2^|E| + V]: cheapest bound entering V
+  KeyRoutes keys_;
   mutable std::vector<double> lm_mk_, lm_drop_;  // scratch of fill_landmarks
 };
 

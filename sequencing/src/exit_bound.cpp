@@ -57,7 +57,9 @@ BoundModel::BoundModel(const Problem& p, int level, int ascent)
   }
   level_ = (level >= kBoundExits && e_ >= 2 && e_ <= kMaxBoundExits) ? std::min(level, kBoundLandmarks) : kBoundSimple;
   if (level >= kBoundLandmarks && e_ >= 1 && e_ <= kMaxBoundExits) {
-    lm_ = Landmarks(p);
+    rbs_.resize(n_);
+    for (int k = 0; k < n_; ++k) rbs_[k] = p.requirement_bounds(k);
+    lm_ = Landmarks(rbs_);
     use_landmarks_ = lm_.active();
     if (use_landmarks_) level_ = kBoundLandmarks;  // with one exit too: V = {that exit}
   }
@@ -66,6 +68,16 @@ BoundModel::BoundModel(const Problem& p, int level, int ascent)
     const Remaining all(ObjectSet(n_), n_);
     ascend(all.data(), all.count(), p.start(), pi_root_.data(), kRootIterations, kRootStep);
   }
+  if (level_ >= kBoundLandmarks) {
+    const int subsets = 1 << e_;
+    const double zero[kMaxBoundExits] = {};
+    m_plain_.resize(static_cast<std::size_t>(n_) * subsets);
+    for (int k = 0; k < n_; ++k)
+      for (int v = 0; v < subsets; ++v) m_plain_[static_cast<std::size_t>(k) * subsets + v] = reduced_min_in(k, zero, v);
+  }
+  // Key routes: only where routes matter (two exits or more) and
+  // requirements exist; kept only when they raise the root's bound.
+  if (level >= kBoundKeys && level_ == kBoundLandmarks && e_ >= 2) choose_keys(p.start());
 }
 
 // The robot-flow relaxation's dual for the objects `rem`, the robot at
@@ -228,7 +240,10 @@ void BoundModel::prepare(const ObjectSet& removed, int exit, BoundFrame& f, bool
   for (int x = 0; x < e_; ++x) f.pi[0][x] = 0.0;
   fill_view(rem.data(), rem.count(), 0, f);
   f.views = 1;
-  if (level_ >= kBoundLandmarks && use_landmarks_) {
+  f.key_slots = 0;
+  if (level_ >= kBoundKeys) fill_keys(removed, rem.data(), rem.count(), f);
+  // With a key term, its class landmarks stand in for the plain ones.
+  if (level_ >= kBoundLandmarks && use_landmarks_ && f.key_slots == 0) {
     fill_landmarks(rem.data(), rem.count(), f);
     f.landmarks = true;
   }
@@ -246,7 +261,11 @@ double BoundModel::evaluate(const BoundFrame& f, int exit) const {
     for (int v = 0; v < (1 << e_); ++v) {
       if (!in(v, exit) || f.blocked[w][v] != 0) continue;
       const double lm = (w == 0 && f.landmarks) ? f.lm[v] : 0.0;
-      if (lm < kInf) m = std::min(m, f.walk[w][v][exit] + f.sum[w][v] + lm);
+      const double h1 = f.walk[w][v][exit] + f.sum[w][v];
+      double term = h1 + lm;
+      if (w == 0 && f.key_slots > 0)
+        term = std::max(term, key_term(f, v, exit, f.keys_gone, h1, f.sum[0][v] - f.key_sum[v], -1, -1));
+      if (term < kInf) m = std::min(m, term);
     }
     h = std::max(h, m);
   }
@@ -274,7 +293,16 @@ double BoundModel::successor(BoundFrame& f, int object, int exit, int enter) con
         else lm = in(v, enter) ? f.lm[v] - d : 0.0;
         if (lm == kInf) continue;
       }
-      m = std::min(m, f.walk[w][v][exit] + f.sum[w][v] - (mk == kInf ? 0.0 : mk) + lm);
+      const double mine = mk == kInf ? 0.0 : mk;
+      const double h1 = f.walk[w][v][exit] + f.sum[w][v] - mine;
+      double term = h1 + lm;
+      if (w == 0 && f.key_slots > 0) {
+        const int key = keys_.key_of(object);
+        const unsigned gone = key >= 0 ? f.keys_gone | (1u << key) : f.keys_gone;
+        const double nonkey = f.sum[0][v] - f.key_sum[v] - (key >= 0 ? 0.0 : mine);
+        term = std::max(term, key_term(f, v, exit, gone, h1, nonkey, object, enter));
+      }
+      if (term < kInf) m = std::min(m, term);
     }
     h = std::max(h, m);
   }

@@ -15,11 +15,11 @@
 
 namespace crp::exact {
 
-Landmarks::Landmarks(const Problem& p) : n_(p.num_objects()) {
+Landmarks::Landmarks(const std::vector<std::vector<RequirementBound>>& rbs) : n_(static_cast<int>(rbs.size())) {
   acts_.resize(n_);
   for (int k = 0; k < n_; ++k)
-    for (const auto& rb : p.requirement_bounds(k)) {
-      Act a{rb.enter, rb.leave, rb.cost, static_cast<int>(reqs_.size()), 0};
+    for (const auto& rb : rbs[k]) {
+      Act a{rb.enter, rb.leave, rb.cost, static_cast<int>(reqs_.size()), 0, requirement_class(rb, k, n_)};
       for (int r : rb.requires_)
         if (r >= 0 && r < n_ && r != k) reqs_.push_back(r);
       a.req_end = static_cast<int>(reqs_.size());
@@ -27,11 +27,17 @@ Landmarks::Landmarks(const Problem& p) : n_(p.num_objects()) {
       acts_[k].push_back(a);
     }
   local_.assign(n_, -1);
+  key_of_.assign(n_, -1);
+}
+
+void Landmarks::set_keys(const std::vector<int>& key_of, int split) {
+  key_of_ = key_of;
+  split_ = split;
 }
 
 // One task per call: the remaining objects' actions entering inside V, with
 // their excess costs and their remaining requirements, in flat arrays.
-void Landmarks::build_task(const int* rem, int nrem, int v, const double* mk) const {
+void Landmarks::build_task(const int* rem, int nrem, int v, const double* mk, int cls) const {
   for (int i = 0; i < nrem; ++i) local_[rem[i]] = i;
   eff_.clear();
   cost_.clear();
@@ -39,10 +45,13 @@ void Landmarks::build_task(const int* rem, int nrem, int v, const double* mk) co
   pre_.clear();
   for (int i = 0; i < nrem; ++i) {
     const int k = rem[i];
+    const bool key = cls >= 0 && key_of_[k] >= 0;
     for (const Act& a : acts_[k]) {
       if (!((v >> a.enter) & 1)) continue;
-      // Jumps (enter != leave) spend their excess in the walk: zero here.
-      const double c = a.enter == a.leave ? std::max(0.0, a.cost - mk[i]) : 0.0;
+      if (key && k == split_ && a.cls != cls) continue;  // the split key held to its class
+      // Jumps (enter != leave) spend their excess in the walk, and the key
+      // route pays the keys' whole cost: zero here.
+      const double c = (a.enter == a.leave && !key) ? std::max(0.0, a.cost - mk[i]) : 0.0;
       eff_.push_back(i);
       cost_.push_back(c);
       pre_begin_.push_back(static_cast<int>(pre_.size()));
@@ -177,10 +186,10 @@ double Landmarks::one_cut(int nrem, double* drop) const {
   return w;
 }
 
-double Landmarks::bound(const int* rem, int nrem, int v, const double* mk, double* drop) const {
+double Landmarks::bound(const int* rem, int nrem, int v, const double* mk, double* drop, int cls) const {
   std::fill(drop, drop + nrem, 0.0);
   if (!any_requirement_ || nrem == 0) return 0.0;
-  build_task(rem, nrem, v, mk);
+  build_task(rem, nrem, v, mk, cls);
   seen_.assign(nrem, -1);
   cut_id_ = 0;
   double total = 0.0;

@@ -272,7 +272,7 @@ TEST_CASE("typed config defaults equal the registry's declared defaults") {
   check_table("beam", kit::beam_params());
   check_table("mcts", kit::mcts_params());
   // The defaults themselves, as docs/solvers.md and docs/heuristics.md state them.
-  CHECK(kit::AstarConfig{}.bound == 3);
+  CHECK(kit::AstarConfig{}.bound == 4);
   CHECK(kit::AstarConfig{}.free_removal);
   CHECK(kit::AstarConfig{}.dominance);
   CHECK(kit::AstarConfig{}.clustering);

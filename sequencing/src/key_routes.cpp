@@ -1,0 +1,311 @@
+// Key routes, the exact solvers' bound level 4 (docs/solvers.md "Key
+// routes"). The exit-visiting bound of level 1 knows which exits a plan must
+// visit but not in which order, and the requirement landmarks of level 3
+// know what must be removed before what but not where the robot is. The
+// paper's Lemma 1 (Section 4.4) needs both at once: the gray objects are
+// removed at M after a clause that is cheap only at L or R (so the robot
+// comes back to M), and the cap is either taken from M after every purple
+// (so one literal object per variable is removed the dear way) or by its
+// outer handle (so the robot visits L again after it). A key route follows a
+// few key objects exactly; the rest keep the level-1 terms, and the landmarks
+// are recomputed per class of the split key.
+#include "exact_common.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+namespace crp::exact {
+
+namespace {
+
+bool in(int v, int x) { return (v >> x) & 1; }
+
+// One way to remove a key: a requirement bound, its key requirements as a
+// mask of key indices, and its requirement_class.
+struct KeyOption {
+  int key, enter, leave, cls;
+  double cost;
+  unsigned needs;
+};
+
+}  // namespace
+
+KeyRoutes::KeyRoutes(const std::vector<std::vector<double>>& t, const std::vector<std::vector<OptionBound>>& opts,
+                     const std::vector<std::vector<RequirementBound>>& rbs, const std::vector<double>& m,
+                     std::vector<int> keys, int split)
+    : e_(static_cast<int>(t.size())), subsets_(1 << e_), keys_(std::move(keys)) {
+  const int n = static_cast<int>(opts.size()), K = static_cast<int>(keys_.size()), E = e_;
+  key_of_.assign(n, -1);
+  for (int i = 0; i < K; ++i) key_of_[keys_[i]] = i;
+  split_ = split < 0 ? -1 : key_of_[split];
+  std::vector<KeyOption> kopts;
+  for (int i = 0; i < K; ++i)
+    for (const auto& rb : rbs[keys_[i]]) {
+      KeyOption o{i, rb.enter, rb.leave, requirement_class(rb, keys_[i], n), rb.cost, 0u};
+      for (int r : rb.requires_)
+        if (r >= 0 && r < n && r != keys_[i] && key_of_[r] >= 0) o.needs |= 1u << key_of_[r];
+      kopts.push_back(o);
+    }
+  const int C = classes();
+  const unsigned full = (1u << K) - 1;
+  q_.assign(static_cast<std::size_t>(C) * subsets_ * (full + 1) * E, kInf);
+  // c[(gone * 2^E + visited) * E + x]: the least cost to finish from there.
+  std::vector<double> c(static_cast<std::size_t>(full + 1) * subsets_ * E);
+  for (int v = 1; v < subsets_; ++v) {
+    // G_V without the keys: travel* plus the non-key jumps entering inside V,
+    // weighted by their excess over the object's cheapest in V, closed.
+    double d[kMaxBoundExits][kMaxBoundExits];
+    for (int x = 0; x < E; ++x)
+      for (int y = 0; y < E; ++y) d[x][y] = t[x][y];
+    for (int k = 0; k < n; ++k) {
+      const double mk = m[static_cast<std::size_t>(k) * subsets_ + v];
+      if (key_of_[k] >= 0 || mk == kInf) continue;
+      for (const auto& b : opts[k])
+        if (b.enter != b.leave && in(v, b.enter)) d[b.enter][b.leave] = std::min(d[b.enter][b.leave], b.cost - mk);
+    }
+    for (int k = 0; k < E; ++k)
+      for (int x = 0; x < E; ++x)
+        for (int y = 0; y < E; ++y) d[x][y] = std::min(d[x][y], d[x][k] + d[k][y]);
+    for (int cls = 0; cls < C; ++cls) {
+      std::fill(c.begin(), c.end(), kInf);
+      // Every step adds a key or a visited exit, so the combined mask grows:
+      // descending masks see every successor first.
+      for (int idx = static_cast<int>((full << E) | (subsets_ - 1)); idx >= 0; --idx) {
+        const unsigned gone = static_cast<unsigned>(idx) >> E;
+        const int seen = idx & (subsets_ - 1);
+        if (seen & ~v) continue;
+        double* row = &c[static_cast<std::size_t>(idx) * E];
+        for (int x = 0; x < E; ++x) {
+          if (gone == full && seen == v) {
+            row[x] = 0.0;
+            continue;
+          }
+          double best = kInf;
+          for (int y = 0; y < E; ++y)
+            if (in(v, y) && !in(seen, y))
+              best = std::min(best, d[x][y] + c[(static_cast<std::size_t>(gone) * subsets_ + (seen | (1 << y))) * E + y]);
+          for (const auto& o : kopts) {
+            if ((gone >> o.key) & 1u) continue;
+            if (o.key == split_ && o.cls != cls) continue;
+            if (!in(v, o.enter) || (o.needs & ~gone)) continue;
+            const std::size_t to = (static_cast<std::size_t>(gone | (1u << o.key)) * subsets_ + (seen | (1 << o.enter))) * E;
+            best = std::min(best, d[x][o.enter] + o.cost + c[to + o.leave]);
+          }
+          row[x] = best;
+        }
+      }
+      for (unsigned gone = 0; gone <= full; ++gone)
+        for (int x = 0; x < E; ++x)
+          if (in(v, x))
+            q_[((static_cast<std::size_t>(cls) * subsets_ + v) * (full + 1) + gone) * E + x] =
+                c[(static_cast<std::size_t>(gone) * subsets_ + (1 << x)) * E + x];
+    }
+  }
+}
+
+void BoundModel::set_keys(std::vector<int> keys, int split) {
+  if (keys.empty() || rbs_.empty()) {
+    keys_ = KeyRoutes();
+    lm_.set_keys(std::vector<int>(n_, -1), -1);
+    return;
+  }
+  keys_ = KeyRoutes(t_, opts_, rbs_, m_plain_, std::move(keys), split);
+  lm_.set_keys(keys_.key_of_all(), keys_.split_object());
+  level_ = kBoundKeys;
+}
+
+// The root's value with these keys: without landmarks (the cheap first
+// choice) the least key route plus the other objects' m_k(V); with them,
+// the whole bound of the root.
+double BoundModel::key_root_value(const std::vector<int>& keys, int split, int start, bool with_landmarks) {
+  if (with_landmarks) {
+    set_keys(keys, split);
+    return lower_bound(ObjectSet(n_), start);
+  }
+  const KeyRoutes kr(t_, opts_, rbs_, m_plain_, keys, split);
+  const int subsets = 1 << e_;
+  double best = kInf;
+  for (int v = 1; v < subsets; ++v) {
+    if (!in(v, start)) continue;
+    double sum = 0.0;
+    for (int k = 0; k < n_ && sum < kInf; ++k)
+      if (kr.key_of(k) < 0) sum += m_plain_[static_cast<std::size_t>(k) * subsets + v];
+    bool blocked = sum == kInf;
+    for (int k : keys) blocked = blocked || m_plain_[static_cast<std::size_t>(k) * subsets + v] == kInf;
+    if (!blocked) best = std::min(best, kr.route(0, v, 0, start) + sum);
+  }
+  return best;
+}
+
+// The choice of keys, once per model (docs/solvers.md "Key routes"). A pair
+// (k, j), j among the requirements of a bound of k, is scored by what waiting
+// for j costs k at the least: over k's bounds needing j and j's bounds, j's
+// excess over its cheapest plus the travel from where j leaves to where k
+// enters. Among the twelve best-scored pairs (ties: fewer bounds of k first), the union of at most three with
+// the best root route value is taken; then, greedily, objects related to a
+// key by a requirement while the value rises; then a split key among the
+// objects that have bounds of both classes (the eight naming the most
+// requirements), judged by the root's whole bound. Kept only if the root's
+// bound rises over level 3's.
+void BoundModel::choose_keys(int start) {
+  const double level3 = lower_bound(ObjectSet(n_), start);
+  auto better = [](double a, double b) { return a > b + 1e-9 * (1.0 + std::fabs(b)); };
+  // (-score, number of k's bounds, (k, j)): fewer ways for k bind the order more.
+  std::vector<std::pair<std::pair<double, int>, std::pair<int, int>>> pairs;
+  for (int k = 0; k < n_; ++k) {
+    std::vector<int> named;
+    for (const auto& rb : rbs_[k])
+      for (int j : rb.requires_)
+        if (j >= 0 && j < n_ && j != k && std::find(named.begin(), named.end(), j) == named.end()) named.push_back(j);
+    for (int j : named) {
+      double score = kInf;
+      for (const auto& rb : rbs_[k]) {
+        double wait = 0.0;
+        if (std::find(rb.requires_.begin(), rb.requires_.end(), j) != rb.requires_.end()) {
+          wait = kInf;
+          for (const auto& oj : opts_[j]) wait = std::min(wait, oj.cost - cheap_.min_cost[j] + t_[oj.leave][rb.enter]);
+        }
+        score = std::min(score, rb.cost - cheap_.min_cost[k] + wait);
+      }
+      if (score > 0.0 && score < kInf) pairs.push_back({{-score, static_cast<int>(rbs_[k].size())}, {k, j}});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  if (pairs.size() > 12) pairs.resize(12);
+  const double base = key_root_value({}, -1, start, false);
+  std::vector<int> keys;
+  double cur = base;
+  const int P = static_cast<int>(pairs.size());
+  for (unsigned mask = 1; mask < (1u << P); ++mask) {
+    if (std::popcount(mask) > 3) continue;
+    std::vector<int> with;
+    for (int i = 0; i < P; ++i)
+      if ((mask >> i) & 1u)
+        for (int o : {pairs[i].second.first, pairs[i].second.second})
+          if (std::find(with.begin(), with.end(), o) == with.end()) with.push_back(o);
+    if (static_cast<int>(with.size()) > KeyRoutes::kMaxKeys) continue;
+    const double val = key_root_value(with, -1, start, false);
+    if (better(val, cur)) cur = val, keys = with;
+  }
+  if (keys.empty()) return;
+  while (static_cast<int>(keys.size()) < KeyRoutes::kMaxKeys) {
+    std::vector<char> related(n_, 0);
+    for (int k = 0; k < n_; ++k)
+      for (const auto& rb : rbs_[k])
+        for (int j : rb.requires_) {
+          if (j < 0 || j >= n_ || j == k) continue;
+          const bool kk = std::find(keys.begin(), keys.end(), k) != keys.end();
+          const bool jk = std::find(keys.begin(), keys.end(), j) != keys.end();
+          if (kk && !jk) related[j] = 1;
+          if (jk && !kk) related[k] = 1;
+        }
+    int add = -1;
+    for (int c = 0; c < n_; ++c) {
+      if (!related[c]) continue;
+      std::vector<int> more = keys;
+      more.push_back(c);
+      const double val = key_root_value(more, -1, start, false);
+      if (better(val, cur)) cur = val, add = c;
+    }
+    if (add < 0) break;
+    keys.push_back(add);
+  }
+  // Split candidates: both classes present; most requirements first.
+  std::vector<std::pair<int, int>> cand;  // (-requirements named, object)
+  for (int k = 0; k < n_; ++k) {
+    int most = -1;
+    bool none = false;
+    for (const auto& rb : rbs_[k]) {
+      if (requirement_class(rb, k, n_) == 1) none = true;
+      else most = std::max(most, static_cast<int>(rb.requires_.size()));
+    }
+    if (none && most > 0) cand.push_back({-most, k});
+  }
+  std::sort(cand.begin(), cand.end());
+  if (cand.size() > 8) cand.resize(8);
+  std::vector<int> best_keys = keys;
+  int best_split = -1;
+  double best = key_root_value(keys, -1, start, true);
+  for (const auto& [neg, s] : cand) {
+    std::vector<int> with = keys;
+    if (std::find(with.begin(), with.end(), s) == with.end()) {
+      if (static_cast<int>(with.size()) == KeyRoutes::kMaxKeys) continue;
+      with.push_back(s);
+    }
+    const double val = key_root_value(with, s, start, true);
+    if (better(val, best)) best = val, best_keys = with, best_split = s;
+  }
+  if (better(best, level3)) set_keys(best_keys, best_split);
+  else set_keys({}, -1);
+}
+
+// The key term's frame for the set `removed` (its remaining objects `rem`):
+// which keys are gone, the remaining keys' share of sum[0], and per class
+// the key variant's landmarks.
+void BoundModel::fill_keys(const ObjectSet& removed, const int* rem, int nrem, BoundFrame& f) const {
+  f.key_slots = 0;
+  if (!keys_.active()) return;
+  const auto& keys = keys_.keys();
+  const int K = static_cast<int>(keys.size()), subsets = 1 << e_;
+  f.keys_gone = 0;
+  for (int i = 0; i < K; ++i)
+    if (removed.has(keys[i])) f.keys_gone |= 1u << i;
+  if (f.keys_gone == (1u << K) - 1) return;
+  const int split = keys_.split_object();
+  f.key_slots = (split >= 0 && !removed.has(split)) ? 2 : 1;
+  for (int v = 0; v < subsets; ++v) {
+    f.key_sum[v] = 0.0;
+    for (int i = 0; i < K; ++i) {
+      const double mk = m_plain_[static_cast<std::size_t>(keys[i]) * subsets + v];
+      if (!removed.has(keys[i]) && mk < kInf) f.key_sum[v] += mk;
+    }
+  }
+  f.key_drop.assign(static_cast<std::size_t>(2) * BoundFrame::kSubsets * n_, 0.0);
+  for (int c = 0; c < 2; ++c)
+    for (int v = 0; v < BoundFrame::kSubsets; ++v) f.key_lm[c][v] = 0.0;
+  if (!use_landmarks_) return;
+  std::vector<double>& mk = lm_mk_;
+  std::vector<double>& drop = lm_drop_;
+  mk.resize(nrem);
+  drop.resize(nrem);
+  bool any = false;
+  for (int v = 1; v < subsets; ++v) {
+    if (f.blocked[0][v] > 0) continue;
+    for (int i = 0; i < nrem; ++i) mk[i] = m_plain_[static_cast<std::size_t>(rem[i]) * subsets + v];
+    for (int c = 0; c < f.key_slots; ++c) {
+      f.key_lm[c][v] = lm_.bound(rem, nrem, v, mk.data(), drop.data(), c);
+      double* out = f.key_drop.data() + (static_cast<std::size_t>(c) * BoundFrame::kSubsets + v) * n_;
+      for (int i = 0; i < nrem; ++i) out[rem[i]] = drop[i];
+      any = any || f.key_lm[c][v] > 0.0;
+    }
+  }
+  if (any) ++f.landmark_frames;
+}
+
+// The key term of V for the frame's set (object < 0) or for the frame's set
+// plus `object`, removed by a move entering at `enter`: the least, over the
+// classes in use, of max(h1, key route + the other objects' m_k(V)) plus the
+// class's landmarks. h1 is the plain walk plus sum, nonkey the remaining
+// non-keys' sum of m_k(V), gone the keys gone, all for the bounded set.
+double BoundModel::key_term(const BoundFrame& f, int v, int exit, unsigned gone, double h1, double nonkey,
+                            int object, int enter) const {
+  const bool split_now = object >= 0 && object == keys_.split_object();
+  const int slots = split_now ? 1 : f.key_slots;
+  double best = kInf;
+  for (int c = 0; c < slots; ++c) {
+    double lm = f.key_lm[c][v];
+    if (split_now) lm = 0.0;  // the class of the split key's move is not known
+    else if (object >= 0) {
+      const double d = f.key_drop[(static_cast<std::size_t>(c) * BoundFrame::kSubsets + v) * n_ + object];
+      if (lm == kInf) lm = d == kInf ? 0.0 : kInf;
+      else lm = in(v, enter) ? lm - d : 0.0;
+    }
+    if (lm == kInf) continue;
+    const double route = keys_.route(f.key_slots == 2 && !split_now ? c : 0, v, gone, exit);
+    best = std::min(best, std::max(h1, route + nonkey) + lm);
+  }
+  return best;
+}
+
+}  // namespace crp::exact
