@@ -198,6 +198,7 @@ class Landmarks {
   mutable std::vector<int> unsat_, pcf_, stack_, cut_, seen_;
   mutable std::vector<std::pair<double, int>> heap_;
   mutable int goal_fact_ = -1, cut_id_ = 0;
+  mutable bool last_max_ = false;  // ties for the goal fact go to the last one
 };
 
 struct BoundFrame {
@@ -218,11 +219,15 @@ struct BoundFrame {
   std::vector<double> lm_drop;  // [v * n + k]; sized once per frame
   // Level 4, plain view: key_slots classes in use (0: no key remains, the
   // term is off), the keys gone, the remaining keys' sum of m_k(V) (taken out
-  // of sum[0]), and per class the key variant's landmark value and weights.
+  // of sum[0]), and per class the key variant's landmark value and weights,
+  // computed when first needed (key_ready) for the remaining objects key_rem.
   int key_slots = 0;
   unsigned keys_gone = 0;
   double key_sum[kSubsets] = {};
   double key_lm[2][kSubsets] = {};
+  bool key_ready[2][kSubsets] = {};
+  bool key_counted = false;  // this frame is in landmark_frames already
+  std::vector<int> key_rem;
   std::vector<double> key_drop;  // [(c * kSubsets + v) * n + k]
 };
 
@@ -246,7 +251,7 @@ class BoundModel {
   // `potentials` false skips the reduced view (level 1 only).
   void prepare(const ObjectSet& removed, int exit, BoundFrame& f, bool potentials = true) const;
   // The bound of the frame's own set with the robot at `exit`.
-  double evaluate(const BoundFrame& f, int exit) const;
+  double evaluate(BoundFrame& f, int exit) const;
   // The bound of the frame's set plus `object`, removed by a move entering
   // at `enter`, with the robot at `exit`. Counts in f how often the reduced
   // view decided the value.
@@ -266,8 +271,9 @@ class BoundModel {
   void fill_view(const int* rem, int nrem, int view, BoundFrame& f) const;
   void fill_landmarks(const int* rem, int nrem, BoundFrame& f) const;
   void fill_keys(const ObjectSet& removed, const int* rem, int nrem, BoundFrame& f) const;
-  double key_term(const BoundFrame& f, int v, int exit, unsigned gone, double h1, double nonkey, int object,
+  double key_term(BoundFrame& f, int v, int exit, unsigned gone, double h1, double nonkey, int object,
                   int enter) const;
+  double key_landmarks(BoundFrame& f, int cls, int v) const;
   void choose_keys(int start);
   double key_root_value(const std::vector<int>& keys, int split, int start, bool with_landmarks);
 

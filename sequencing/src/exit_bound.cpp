@@ -254,7 +254,7 @@ void BoundModel::prepare(const ObjectSet& removed, int exit, BoundFrame& f, bool
   f.views = 2;
 }
 
-double BoundModel::evaluate(const BoundFrame& f, int exit) const {
+double BoundModel::evaluate(BoundFrame& f, int exit) const {
   double h = f.simple;
   for (int w = 0; w < f.views; ++w) {
     double m = kInf;

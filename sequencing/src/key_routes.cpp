@@ -139,15 +139,16 @@ double BoundModel::key_root_value(const std::vector<int>& keys, int split, int s
 }
 
 // The choice of keys, once per model (docs/solvers.md "Key routes"). A pair
-// (k, j), j among the requirements of a bound of k, is scored by what waiting
-// for j costs k at the least: over k's bounds needing j and j's bounds, j's
-// excess over its cheapest plus the travel from where j leaves to where k
-// enters. Among the twelve best-scored pairs (ties: fewer bounds of k first), the union of at most three with
-// the best root route value is taken; then, greedily, objects related to a
-// key by a requirement while the value rises; then a split key among the
-// objects that have bounds of both classes (the eight naming the most
-// requirements), judged by the root's whole bound. Kept only if the root's
-// bound rises over level 3's.
+// (k, j), j among the requirements of a bound of k, is scored by what
+// waiting for j costs k at the least: over k's bounds, the bound's excess
+// over k's cheapest, plus (if it needs j) j's least excess plus the travel
+// from where j leaves to where the bound enters. Among the twelve best pairs
+// (ties: k with fewer bounds first), the union of one or two pairs (three if
+// two raised it) with the best root route value is taken; then, greedily,
+// objects related to a key by a requirement while the value rises; then a
+// split key among the objects that have bounds of both classes (the eight
+// naming the most requirements), judged by the root's whole bound. Kept
+// only if the root's bound rises over level 3's.
 void BoundModel::choose_keys(int start) {
   const double level3 = lower_bound(ObjectSet(n_), start);
   auto better = [](double a, double b) { return a > b + 1e-9 * (1.0 + std::fabs(b)); };
@@ -177,16 +178,20 @@ void BoundModel::choose_keys(int start) {
   std::vector<int> keys;
   double cur = base;
   const int P = static_cast<int>(pairs.size());
-  for (unsigned mask = 1; mask < (1u << P); ++mask) {
-    if (std::popcount(mask) > 3) continue;
-    std::vector<int> with;
-    for (int i = 0; i < P; ++i)
-      if ((mask >> i) & 1u)
-        for (int o : {pairs[i].second.first, pairs[i].second.second})
-          if (std::find(with.begin(), with.end(), o) == with.end()) with.push_back(o);
-    if (static_cast<int>(with.size()) > KeyRoutes::kMaxKeys) continue;
-    const double val = key_root_value(with, -1, start, false);
-    if (better(val, cur)) cur = val, keys = with;
+  // Unions of one and two pairs; of three only if two raised the value.
+  for (int size = 1; size <= 3; ++size) {
+    if (size == 3 && keys.empty()) break;
+    for (unsigned mask = 1; mask < (1u << P); ++mask) {
+      if (std::popcount(mask) != size) continue;
+      std::vector<int> with;
+      for (int i = 0; i < P; ++i)
+        if ((mask >> i) & 1u)
+          for (int o : {pairs[i].second.first, pairs[i].second.second})
+            if (std::find(with.begin(), with.end(), o) == with.end()) with.push_back(o);
+      if (static_cast<int>(with.size()) > KeyRoutes::kMaxKeys) continue;
+      const double val = key_root_value(with, -1, start, false);
+      if (better(val, cur)) cur = val, keys = with;
+    }
   }
   if (keys.empty()) return;
   while (static_cast<int>(keys.size()) < KeyRoutes::kMaxKeys) {
@@ -241,8 +246,8 @@ void BoundModel::choose_keys(int start) {
 }
 
 // The key term's frame for the set `removed` (its remaining objects `rem`):
-// which keys are gone, the remaining keys' share of sum[0], and per class
-// the key variant's landmarks.
+// which keys are gone and the remaining keys' share of sum[0]; the class
+// landmarks wait until a bound needs them (key_landmarks).
 void BoundModel::fill_keys(const ObjectSet& removed, const int* rem, int nrem, BoundFrame& f) const {
   f.key_slots = 0;
   if (!keys_.active()) return;
@@ -261,49 +266,65 @@ void BoundModel::fill_keys(const ObjectSet& removed, const int* rem, int nrem, B
       if (!removed.has(keys[i]) && mk < kInf) f.key_sum[v] += mk;
     }
   }
-  f.key_drop.assign(static_cast<std::size_t>(2) * BoundFrame::kSubsets * n_, 0.0);
+  f.key_rem.assign(rem, rem + nrem);
+  f.key_drop.resize(static_cast<std::size_t>(2) * BoundFrame::kSubsets * n_);
   for (int c = 0; c < 2; ++c)
-    for (int v = 0; v < BoundFrame::kSubsets; ++v) f.key_lm[c][v] = 0.0;
-  if (!use_landmarks_) return;
+    for (int v = 0; v < BoundFrame::kSubsets; ++v) f.key_ready[c][v] = false;
+  f.key_counted = false;
+}
+
+// Class cls's landmark value of V for the frame's set (computed once).
+double BoundModel::key_landmarks(BoundFrame& f, int cls, int v) const {
+  if (f.key_ready[cls][v]) return f.key_lm[cls][v];
+  f.key_ready[cls][v] = true;
+  const int nrem = static_cast<int>(f.key_rem.size()), subsets = 1 << e_;
+  double* out = f.key_drop.data() + (static_cast<std::size_t>(cls) * BoundFrame::kSubsets + v) * n_;
+  for (int k : f.key_rem) out[k] = 0.0;
+  f.key_lm[cls][v] = 0.0;
+  if (!use_landmarks_) return 0.0;
   std::vector<double>& mk = lm_mk_;
   std::vector<double>& drop = lm_drop_;
   mk.resize(nrem);
   drop.resize(nrem);
-  bool any = false;
-  for (int v = 1; v < subsets; ++v) {
-    if (f.blocked[0][v] > 0) continue;
-    for (int i = 0; i < nrem; ++i) mk[i] = m_plain_[static_cast<std::size_t>(rem[i]) * subsets + v];
-    for (int c = 0; c < f.key_slots; ++c) {
-      f.key_lm[c][v] = lm_.bound(rem, nrem, v, mk.data(), drop.data(), c);
-      double* out = f.key_drop.data() + (static_cast<std::size_t>(c) * BoundFrame::kSubsets + v) * n_;
-      for (int i = 0; i < nrem; ++i) out[rem[i]] = drop[i];
-      any = any || f.key_lm[c][v] > 0.0;
-    }
+  for (int i = 0; i < nrem; ++i) mk[i] = m_plain_[static_cast<std::size_t>(f.key_rem[i]) * subsets + v];
+  f.key_lm[cls][v] = lm_.bound(f.key_rem.data(), nrem, v, mk.data(), drop.data(), cls);
+  for (int i = 0; i < nrem; ++i) out[f.key_rem[i]] = drop[i];
+  if (f.key_lm[cls][v] > 0.0 && !f.key_counted) {
+    ++f.landmark_frames;
+    f.key_counted = true;
   }
-  if (any) ++f.landmark_frames;
+  return f.key_lm[cls][v];
 }
 
 // The key term of V for the frame's set (object < 0) or for the frame's set
 // plus `object`, removed by a move entering at `enter`: the least, over the
 // classes in use, of max(h1, key route + the other objects' m_k(V)) plus the
 // class's landmarks. h1 is the plain walk plus sum, nonkey the remaining
-// non-keys' sum of m_k(V), gone the keys gone, all for the bounded set.
-double BoundModel::key_term(const BoundFrame& f, int v, int exit, unsigned gone, double h1, double nonkey,
-                            int object, int enter) const {
+// non-keys' sum of m_k(V), gone the keys gone, all for the bounded set. A
+// class whose part before landmarks already meets the best so far is not
+// asked for its landmarks (they only add).
+double BoundModel::key_term(BoundFrame& f, int v, int exit, unsigned gone, double h1, double nonkey, int object,
+                            int enter) const {
   const bool split_now = object >= 0 && object == keys_.split_object();
   const int slots = split_now ? 1 : f.key_slots;
+  double base[2];
+  for (int c = 0; c < slots; ++c)
+    base[c] = std::max(h1, keys_.route(f.key_slots == 2 && !split_now ? c : 0, v, gone, exit) + nonkey);
+  const int first = (slots == 2 && base[1] < base[0]) ? 1 : 0;
   double best = kInf;
-  for (int c = 0; c < slots; ++c) {
-    double lm = f.key_lm[c][v];
-    if (split_now) lm = 0.0;  // the class of the split key's move is not known
-    else if (object >= 0) {
-      const double d = f.key_drop[(static_cast<std::size_t>(c) * BoundFrame::kSubsets + v) * n_ + object];
-      if (lm == kInf) lm = d == kInf ? 0.0 : kInf;
-      else lm = in(v, enter) ? lm - d : 0.0;
+  for (int i = 0; i < slots; ++i) {
+    const int c = (first + i) % slots;
+    if (!(base[c] < best)) continue;
+    double lm = 0.0;  // split_now: the class of the split key's move is not known
+    if (!split_now) {
+      lm = key_landmarks(f, c, v);
+      if (object >= 0) {
+        const double d = f.key_drop[(static_cast<std::size_t>(c) * BoundFrame::kSubsets + v) * n_ + object];
+        if (lm == kInf) lm = d == kInf ? 0.0 : kInf;
+        else lm = in(v, enter) ? lm - d : 0.0;
+      }
     }
-    if (lm == kInf) continue;
-    const double route = keys_.route(f.key_slots == 2 && !split_now ? c : 0, v, gone, exit);
-    best = std::min(best, std::max(h1, route + nonkey) + lm);
+    if (lm < kInf) best = std::min(best, base[c] + lm);
   }
   return best;
 }

@@ -46,6 +46,14 @@ void Landmarks::build_task(const int* rem, int nrem, int v, const double* mk, in
   for (int i = 0; i < nrem; ++i) {
     const int k = rem[i];
     const bool key = cls >= 0 && key_of_[k] >= 0;
+    if (key && k != split_) {
+      // Keys other than the split key count as removed (a relaxation): their
+      // zero-cost actions would merge unrelated landmarks into one cut.
+      eff_.push_back(i);
+      cost_.push_back(0.0);
+      pre_begin_.push_back(static_cast<int>(pre_.size()));
+      continue;
+    }
     for (const Act& a : acts_[k]) {
       if (!((v >> a.enter) & 1)) continue;
       if (key && k == split_ && a.cls != cls) continue;  // the split key held to its class
@@ -124,7 +132,7 @@ double Landmarks::hmax(int nrem) const {
   double goal = 0.0;
   goal_fact_ = -1;
   for (int f = 0; f < nrem; ++f)
-    if (h_[f] > goal || goal_fact_ < 0) {
+    if (h_[f] > goal || goal_fact_ < 0 || (last_max_ && h_[f] == goal)) {
       goal = h_[f];
       goal_fact_ = f;
     }
@@ -190,6 +198,10 @@ double Landmarks::bound(const int* rem, int nrem, int v, const double* mk, doubl
   std::fill(drop, drop + nrem, 0.0);
   if (!any_requirement_ || nrem == 0) return 0.0;
   build_task(rem, nrem, v, mk, cls);
+  // Key variants start each cut from the last fact of greatest h^max (the
+  // split key, the highest index, when it ties): a literal object's fact
+  // would put two variables' landmarks into one cut.
+  last_max_ = cls >= 0;
   seen_.assign(nrem, -1);
   cut_id_ = 0;
   double total = 0.0;
