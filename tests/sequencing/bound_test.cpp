@@ -17,6 +17,7 @@
 using crp_test::CostToGo;
 using crp_test::instance;
 using crp_test::kInfD;
+using crp_test::object;
 using crp_test::set_of;
 
 TEST_CASE("every bound level, from scratch and from the parent's frame, is below the exact cost to go") {
@@ -105,17 +106,6 @@ TEST_CASE("a route forced back again and again: the potential bound is exact, th
   CHECK(crp::exact::BoundModel(p, crp::exact::kBoundPotentials).lower_bound(none, 0) == Approx(19.0));
   CHECK(CostToGo(in)(0u, 0) == Approx(19.0));
 }
-
-namespace {
-
-crp::Object object(const std::string& name, std::vector<crp::Option> opts) {
-  crp::Object o;
-  o.name = name;
-  o.options = std::move(opts);
-  return o;
-}
-
-}  // namespace
 
 TEST_CASE("a requirement cycle: the landmarks pay for breaking it, the other levels do not") {
   // One exit. G's cheap option needs L gone, L's cheap option needs G gone;

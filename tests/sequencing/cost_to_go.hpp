@@ -1,7 +1,8 @@
 // The exact cost to go of a small crp-abstract instance, by the tests' own
 // memoised recursion over (removed set, exit) from the Instance data alone
 // (no solver code), and the small random instances the bound tests sweep:
-// shared by bound_test.cpp and balance_test.cpp (docs/solvers.md "Bounds").
+// shared by bound_test.cpp, balance_test.cpp and key_routes_test.cpp
+// (docs/solvers.md "Bounds"); and a named object for hand-made instances.
 #pragma once
 
 #include <crp/model.hpp>
@@ -10,6 +11,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace crp_test {
@@ -64,6 +67,13 @@ inline crp::Instance instance(std::uint64_t seed) {
   s.allow_cycles = seed % 2 == 0;  // cycles are where the landmarks pay
   s.seed = seed;
   return crp::random_instance(s);
+}
+
+inline crp::Object object(const std::string& name, std::vector<crp::Option> opts) {
+  crp::Object o;
+  o.name = name;
+  o.options = std::move(opts);
+  return o;
 }
 
 }  // namespace crp_test

@@ -17,6 +17,7 @@
 using crp_test::CostToGo;
 using crp_test::instance;
 using crp_test::kInfD;
+using crp_test::object;
 using crp_test::set_of;
 
 namespace {
@@ -55,12 +56,6 @@ int check_everywhere(const crp::Instance& in, const crp::AbstractProblem& p, con
   return tighter;
 }
 
-crp::Object object(const std::string& name, std::vector<crp::Option> opts) {
-  crp::Object o;
-  o.name = name;
-  o.options = std::move(opts);
-  return o;
-}
 
 }  // namespace
 
