@@ -271,8 +271,16 @@ class BoundModel {
   void fill_view(const int* rem, int nrem, int view, BoundFrame& f) const;
   void fill_landmarks(const int* rem, int nrem, BoundFrame& f) const;
   void fill_keys(const ObjectSet& removed, const int* rem, int nrem, BoundFrame& f) const;
-  double key_term(BoundFrame& f, int v, int exit, unsigned gone, double h1, double nonkey, int object,
-                  int enter) const;
+  // One exit set's inputs to its key term (see key_term).
+  struct KeyCandidate {
+    int v;
+    unsigned gone;
+    double h1, nonkey, plain, floor;  // plain: the level-3 term; floor: a lower bound of the whole term
+  };
+  int key_bases(const BoundFrame& f, int v, int exit, unsigned gone, double h1, double nonkey, int object,
+                double* base) const;
+  double key_term(BoundFrame& f, const KeyCandidate& c, int exit, int object, int enter, double cutoff) const;
+  double keyed_min(BoundFrame& f, KeyCandidate* cands, int count, int exit, int object, int enter) const;
   double key_landmarks(BoundFrame& f, int cls, int v) const;
   void choose_keys(int start);
   double key_root_value(const std::vector<int>& keys, int split, int start, bool with_landmarks);

@@ -257,16 +257,19 @@ void BoundModel::prepare(const ObjectSet& removed, int exit, BoundFrame& f, bool
 double BoundModel::evaluate(BoundFrame& f, int exit) const {
   double h = f.simple;
   for (int w = 0; w < f.views; ++w) {
+    const bool keyed = w == 0 && f.key_slots > 0;
+    KeyCandidate cands[BoundFrame::kSubsets];
+    int count = 0;
     double m = kInf;
     for (int v = 0; v < (1 << e_); ++v) {
       if (!in(v, exit) || f.blocked[w][v] != 0) continue;
       const double lm = (w == 0 && f.landmarks) ? f.lm[v] : 0.0;
       const double h1 = f.walk[w][v][exit] + f.sum[w][v];
-      double term = h1 + lm;
-      if (w == 0 && f.key_slots > 0)
-        term = std::max(term, key_term(f, v, exit, f.keys_gone, h1, f.sum[0][v] - f.key_sum[v], -1, -1));
-      if (term < kInf) m = std::min(m, term);
+      const double term = h1 + lm;
+      if (keyed) cands[count++] = {v, f.keys_gone, h1, f.sum[0][v] - f.key_sum[v], term, 0.0};
+      else if (term < kInf) m = std::min(m, term);
     }
+    if (keyed) m = keyed_min(f, cands, count, exit, -1, -1);
     h = std::max(h, m);
   }
   return h;
@@ -277,6 +280,9 @@ double BoundModel::successor(BoundFrame& f, int object, int exit, int enter) con
   double before_last = h;
   for (int w = 0; w < f.views; ++w) {
     if (w == f.views - 1) before_last = h;
+    const bool keyed = w == 0 && f.key_slots > 0;
+    KeyCandidate cands[BoundFrame::kSubsets];
+    int count = 0;
     double m = kInf;
     for (int v = 0; v < (1 << e_); ++v) {
       if (!in(v, exit)) continue;
@@ -295,15 +301,17 @@ double BoundModel::successor(BoundFrame& f, int object, int exit, int enter) con
       }
       const double mine = mk == kInf ? 0.0 : mk;
       const double h1 = f.walk[w][v][exit] + f.sum[w][v] - mine;
-      double term = h1 + lm;
-      if (w == 0 && f.key_slots > 0) {
+      const double term = h1 + lm;
+      if (keyed) {
         const int key = keys_.key_of(object);
         const unsigned gone = key >= 0 ? f.keys_gone | (1u << key) : f.keys_gone;
         const double nonkey = f.sum[0][v] - f.key_sum[v] - (key >= 0 ? 0.0 : mine);
-        term = std::max(term, key_term(f, v, exit, gone, h1, nonkey, object, enter));
+        cands[count++] = {v, gone, h1, nonkey, term, 0.0};
+      } else if (term < kInf) {
+        m = std::min(m, term);
       }
-      if (term < kInf) m = std::min(m, term);
     }
+    if (keyed) m = keyed_min(f, cands, count, exit, object, enter);
     h = std::max(h, m);
   }
   ++f.bounded;
