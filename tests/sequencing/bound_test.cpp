@@ -8,12 +8,14 @@
 // were built for.
 #include "../../sequencing/src/exact_common.hpp"  // white-box: BoundModel
 
+#include "bound_check.hpp"
 #include "cost_to_go.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <vector>
 
+using crp_test::check_frame;
 using crp_test::CostToGo;
 using crp_test::instance;
 using crp_test::kInfD;
@@ -34,7 +36,6 @@ TEST_CASE("every bound level, from scratch and from the parent's frame, is below
     if (b2.lower_bound(none, p.start()) > b1.lower_bound(none, p.start()) + 1e-9) ++tighter;
     if (b3.lower_bound(none, p.start()) > b2.lower_bound(none, p.start()) + 1e-9) ++tighter_lm;
     CHECK(b3.lower_bound(none, p.start()) >= b2.lower_bound(none, p.start()) - 1e-9);
-    std::vector<crp::Move> moves;
     for (unsigned mask = 0; mask < (1u << n); ++mask) {
       const crp::ObjectSet s = set_of(mask, n);
       for (int e = 0; e < E; ++e) {
@@ -44,18 +45,7 @@ TEST_CASE("every bound level, from scratch and from the parent's frame, is below
         for (const auto* b : {&b0, &b1, &b2, &b3}) {
           INFO("seed=" << seed << " mask=" << mask << " exit=" << e << " opt=" << v);
           CHECK(b->lower_bound(s, e) <= v + 1e-9);
-          crp::exact::BoundFrame f;
-          b->prepare(s, e, f);
-          CHECK(b->evaluate(f, e) <= v + 1e-9);
-          moves.clear();
-          p.available(s, moves);
-          for (const auto& m : moves) {
-            const double vc = opt(mask | (1u << m.object), m.leave);
-            if (vc == kInfD) continue;
-            ++successors;
-            INFO("successor " << m.object << " at " << m.leave << " opt=" << vc);
-            CHECK(b->successor(f, m.object, m.leave, m.enter) <= vc + 1e-9);
-          }
+          successors += check_frame(p, *b, s, mask, e, opt);
         }
       }
     }

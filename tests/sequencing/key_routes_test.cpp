@@ -8,12 +8,14 @@
 // optimum, where level 3 is not.
 #include "../../sequencing/src/exact_common.hpp"  // white-box: BoundModel, KeyRoutes
 
+#include "bound_check.hpp"
 #include "cost_to_go.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <vector>
 
+using crp_test::check_frame;
 using crp_test::CostToGo;
 using crp_test::instance;
 using crp_test::kInfD;
@@ -29,7 +31,6 @@ int check_everywhere(const crp::Instance& in, const crp::AbstractProblem& p, con
                      const crp::exact::BoundModel& than, CostToGo& opt, long long& checked) {
   const int n = p.num_objects(), E = p.num_exits();
   int tighter = 0;
-  std::vector<crp::Move> moves;
   for (unsigned mask = 0; mask < (1u << n); ++mask) {
     const crp::ObjectSet s = set_of(mask, n);
     for (int e = 0; e < E; ++e) {
@@ -39,18 +40,7 @@ int check_everywhere(const crp::Instance& in, const crp::AbstractProblem& p, con
       const double h = b.lower_bound(s, e);
       CHECK(h <= v + 1e-9);
       if (h > than.lower_bound(s, e) + 1e-9) ++tighter;
-      crp::exact::BoundFrame f;
-      b.prepare(s, e, f);
-      CHECK(b.evaluate(f, e) <= v + 1e-9);
-      moves.clear();
-      p.available(s, moves);
-      for (const auto& m : moves) {
-        const double vc = opt(mask | (1u << m.object), m.leave);
-        if (vc == kInfD) continue;
-        ++checked;
-        INFO("successor " << m.object << " at " << m.leave << " opt=" << vc);
-        CHECK(b.successor(f, m.object, m.leave, m.enter) <= vc + 1e-9);
-      }
+      checked += check_frame(p, b, s, mask, e, opt);
     }
   }
   return tighter;
