@@ -271,15 +271,18 @@ class BoundModel {
   void fill_view(const int* rem, int nrem, int view, BoundFrame& f) const;
   void fill_landmarks(const int* rem, int nrem, BoundFrame& f) const;
   void fill_keys(const ObjectSet& removed, const int* rem, int nrem, BoundFrame& f) const;
-  // One exit set's inputs to its key term (see key_term).
+  // One exit set's inputs to its key term (see key_term); keyed_min fills
+  // the classes' bases and the floor.
   struct KeyCandidate {
     int v;
     unsigned gone;
-    double h1, nonkey, plain, floor;  // plain: the level-3 term; floor: a lower bound of the whole term
+    double h1, nonkey, plain;  // plain: the level-3 term
+    int slots = 0;             // classes in use
+    double base[2] = {};       // per class, the key term before landmarks
+    double floor = 0.0;        // max(plain, least base): a lower bound of the whole term
   };
-  int key_bases(const BoundFrame& f, int v, int exit, unsigned gone, double h1, double nonkey, int object,
-                double* base) const;
-  double key_term(BoundFrame& f, const KeyCandidate& c, int exit, int object, int enter, double cutoff) const;
+  void key_bases(const BoundFrame& f, int exit, int object, KeyCandidate& k) const;
+  double key_term(BoundFrame& f, const KeyCandidate& k, int object, int enter, double cutoff) const;
   double keyed_min(BoundFrame& f, KeyCandidate* cands, int count, int exit, int object, int enter) const;
   double key_landmarks(BoundFrame& f, int cls, int v) const;
   void choose_keys(int start);

@@ -266,7 +266,7 @@ double BoundModel::evaluate(BoundFrame& f, int exit) const {
       const double lm = (w == 0 && f.landmarks) ? f.lm[v] : 0.0;
       const double h1 = f.walk[w][v][exit] + f.sum[w][v];
       const double term = h1 + lm;
-      if (keyed) cands[count++] = {v, f.keys_gone, h1, f.sum[0][v] - f.key_sum[v], term, 0.0};
+      if (keyed) cands[count++] = {v, f.keys_gone, h1, f.sum[0][v] - f.key_sum[v], term};
       else if (term < kInf) m = std::min(m, term);
     }
     if (keyed) m = keyed_min(f, cands, count, exit, -1, -1);
@@ -306,7 +306,7 @@ double BoundModel::successor(BoundFrame& f, int object, int exit, int enter) con
         const int key = keys_.key_of(object);
         const unsigned gone = key >= 0 ? f.keys_gone | (1u << key) : f.keys_gone;
         const double nonkey = f.sum[0][v] - f.key_sum[v] - (key >= 0 ? 0.0 : mine);
-        cands[count++] = {v, gone, h1, nonkey, term, 0.0};
+        cands[count++] = {v, gone, h1, nonkey, term};
       } else if (term < kInf) {
         m = std::min(m, term);
       }

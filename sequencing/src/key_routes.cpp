@@ -296,37 +296,33 @@ double BoundModel::key_landmarks(BoundFrame& f, int cls, int v) const {
   return f.key_lm[cls][v];
 }
 
-// The key term's parts before landmarks, per class in use, for V and the
-// frame's set (object < 0) or the frame's set plus `object`: max(h1, key
-// route + the other objects' m_k(V)). h1 is the plain walk plus sum, nonkey
-// the remaining non-keys' sum of m_k(V), gone the keys gone, all for the
-// bounded set. Returns the number of classes.
-int BoundModel::key_bases(const BoundFrame& f, int v, int exit, unsigned gone, double h1, double nonkey, int object,
-                          double* base) const {
+// The key term's parts before landmarks, per class in use, for k's exit set
+// and the frame's set (object < 0) or the frame's set plus `object`:
+// max(h1, key route + the other objects' m_k(V)). h1 is the plain walk plus
+// sum, nonkey the remaining non-keys' sum of m_k(V), gone the keys gone, all
+// for the bounded set. Also the floor, max(plain, least base).
+void BoundModel::key_bases(const BoundFrame& f, int exit, int object, KeyCandidate& k) const {
   const bool split_now = object >= 0 && object == keys_.split_object();
-  const int slots = split_now ? 1 : f.key_slots;
-  for (int c = 0; c < slots; ++c)
-    base[c] = std::max(h1, keys_.route(f.key_slots == 2 && !split_now ? c : 0, v, gone, exit) + nonkey);
-  return slots;
+  k.slots = split_now ? 1 : f.key_slots;
+  for (int c = 0; c < k.slots; ++c)
+    k.base[c] = std::max(k.h1, keys_.route(f.key_slots == 2 && !split_now ? c : 0, k.v, k.gone, exit) + k.nonkey);
+  k.floor = std::max(k.plain, k.slots == 2 ? std::min(k.base[0], k.base[1]) : k.base[0]);
 }
 
-// The key term of V: the least, over the classes in use, of the class's
-// base plus its landmarks, for a move of `object` entering at `enter` (or
-// the frame's set, object < 0). A class whose base already meets the best so
-// far, or the caller's cutoff (the least term of the other exit sets), is
-// not asked for its landmarks (they only add): the result is min(cutoff,
-// term), which leaves the caller's minimum over exit sets exactly as the
-// term would.
-double BoundModel::key_term(BoundFrame& f, const KeyCandidate& k, int exit, int object, int enter,
-                            double cutoff) const {
+// The key term of k's exit set: the least, over the classes in use, of the
+// class's base plus its landmarks, for a move of `object` entering at
+// `enter` (or the frame's set, object < 0). A class whose base already
+// meets the best so far, or the caller's cutoff (the least term of the other
+// exit sets), is not asked for its landmarks (they only add): the result is
+// min(cutoff, term), which leaves the caller's minimum over exit sets
+// exactly as the term would.
+double BoundModel::key_term(BoundFrame& f, const KeyCandidate& k, int object, int enter, double cutoff) const {
   const bool split_now = object >= 0 && object == keys_.split_object();
-  double base[2];
-  const int slots = key_bases(f, k.v, exit, k.gone, k.h1, k.nonkey, object, base);
-  const int first = (slots == 2 && base[1] < base[0]) ? 1 : 0;
+  const int first = (k.slots == 2 && k.base[1] < k.base[0]) ? 1 : 0;
   double best = cutoff;
-  for (int i = 0; i < slots; ++i) {
-    const int c = (first + i) % slots;
-    if (!(base[c] < best)) continue;
+  for (int i = 0; i < k.slots; ++i) {
+    const int c = (first + i) % k.slots;
+    if (!(k.base[c] < best)) continue;
     double lm = 0.0;  // split_now: the class of the split key's move is not known
     if (!split_now) {
       lm = key_landmarks(f, c, k.v);
@@ -336,7 +332,7 @@ double BoundModel::key_term(BoundFrame& f, const KeyCandidate& k, int exit, int 
         else lm = in(k.v, enter) ? lm - d : 0.0;
       }
     }
-    if (lm < kInf) best = std::min(best, base[c] + lm);
+    if (lm < kInf) best = std::min(best, k.base[c] + lm);
   }
   return best;
 }
@@ -347,18 +343,13 @@ double BoundModel::key_term(BoundFrame& f, const KeyCandidate& k, int exit, int 
 // first floor that meets the least term found: no later set can lower it.
 // The value is the plain minimum's, exactly.
 double BoundModel::keyed_min(BoundFrame& f, KeyCandidate* cands, int count, int exit, int object, int enter) const {
-  for (int i = 0; i < count; ++i) {
-    double base[2];
-    const int slots = key_bases(f, cands[i].v, exit, cands[i].gone, cands[i].h1, cands[i].nonkey, object, base);
-    const double key_floor = slots == 2 ? std::min(base[0], base[1]) : base[0];
-    cands[i].floor = std::max(cands[i].plain, key_floor);
-  }
+  for (int i = 0; i < count; ++i) key_bases(f, exit, object, cands[i]);
   std::sort(cands, cands + count, [](const KeyCandidate& a, const KeyCandidate& b) {
     return a.floor < b.floor || (a.floor == b.floor && a.v > b.v);
   });
   double m = kInf;
   for (int i = 0; i < count && cands[i].floor < m; ++i) {
-    const double term = std::max(cands[i].plain, key_term(f, cands[i], exit, object, enter, m));
+    const double term = std::max(cands[i].plain, key_term(f, cands[i], object, enter, m));
     if (term < kInf) m = std::min(m, term);
   }
   return m;

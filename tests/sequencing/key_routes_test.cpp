@@ -46,7 +46,6 @@ int check_everywhere(const crp::Instance& in, const crp::AbstractProblem& p, con
   return tighter;
 }
 
-
 }  // namespace
 
 TEST_CASE("key routes with imposed keys and split keys stay below the exact cost to go") {
