@@ -120,7 +120,8 @@ inline int requirement_class(const RequirementBound& rb, int k, int n) {
 // class c allows it only its bounds of requirement_class c.
 class KeyRoutes {
  public:
-  static constexpr int kMaxKeys = 6;
+  static constexpr int kMaxKeys = 6;       // the first choice (pairs, related objects, split)
+  static constexpr int kMaxAllKeys = 15;   // with the lock groups added after it
   KeyRoutes() = default;
   // t: travel*; opts: every object's bounds; rbs: their requirement bounds;
   // m[k * 2^|E| + V]: k's cheapest bound entering V (kInf: none).
@@ -237,8 +238,8 @@ class BoundModel {
   BoundModel(const Problem& p, int level, int ascent = 24);
   // Level 4: the key routes in use (none when the choice at construction
   // found no key set that raises the root's bound). Tests may impose keys
-  // (object ids, at most KeyRoutes::kMaxKeys) and a split key (an object of
-  // `keys`, or -1).
+  // (distinct object ids, at most KeyRoutes::kMaxAllKeys, else
+  // std::invalid_argument) and a split key (an object of `keys`, or -1).
   const KeyRoutes& key_routes() const { return keys_; }
   void set_keys(std::vector<int> keys, int split);
   // Level 3 only: stop computing the landmarks (dropping a term of a sum of
@@ -286,6 +287,7 @@ class BoundModel {
   double keyed_min(BoundFrame& f, KeyCandidate* cands, int count, int exit, int object, int enter) const;
   double key_landmarks(BoundFrame& f, int cls, int v) const;
   void choose_keys(int start);
+  void add_lock_groups(int start);
   double key_root_value(const std::vector<int>& keys, int split, int start, bool with_landmarks);
 
   int n_ = 0, e_ = 1, level_ = 0, ascent_ = 24;

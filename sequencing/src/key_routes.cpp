@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <stdexcept>
 
 namespace crp::exact {
 
@@ -110,6 +111,12 @@ void BoundModel::set_keys(std::vector<int> keys, int split) {
     lm_.set_keys(std::vector<int>(n_, -1), -1);
     return;
   }
+  std::vector<int> sorted = keys;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end() ||
+      static_cast<int>(keys.size()) > KeyRoutes::kMaxAllKeys || sorted.front() < 0 || sorted.back() >= n_ ||
+      (split >= 0 && !std::binary_search(sorted.begin(), sorted.end(), split)))
+    throw std::invalid_argument("key routes: keys must be distinct objects, at most KeyRoutes::kMaxAllKeys, with the split key among them");
   keys_ = KeyRoutes(t_, opts_, rbs_, m_plain_, std::move(keys), split);
   lm_.set_keys(keys_.key_of_all(), keys_.split_object());
   level_ = kBoundKeys;
@@ -243,6 +250,102 @@ void BoundModel::choose_keys(int start) {
   }
   if (better(best, level3)) set_keys(best_keys, best_split);
   else set_keys({}, -1);
+  if (keys_.active()) add_lock_groups(start);
+}
+
+// Lock groups (docs/solvers.md "Key routes"): a small set of objects closed
+// under the requirements their bounds name (keys aside), such as a clause
+// that waits for its only connection, which waits for the clause or for the
+// literal object, whose cheap part waits for that connection. The root
+// does not need such a group: the cost it locks in appears only after a
+// move, such as the other literal object going first. So a group is judged
+// one move deep: by the bounds of the root's successors (each object that
+// has a bound naming no requirement, removed by it), which it must raise
+// somewhere and lower nowhere, without lowering the root. The groups are
+// added best first while the keys stay within kMaxAllKeys.
+void BoundModel::add_lock_groups(int start) {
+  constexpr int kGroup = 4;
+  const std::vector<int> base = keys_.keys();
+  const int split = keys_.split_object();
+  std::vector<char> is_key(n_, 0);
+  for (int k : base) is_key[k] = 1;
+  // The objects a bound of k names, keys aside.
+  auto named = [&](int k) {
+    std::vector<int> out;
+    for (const auto& rb : rbs_[k])
+      for (int r : rb.requires_)
+        if (r >= 0 && r < n_ && r != k && !is_key[r] && std::find(out.begin(), out.end(), r) == out.end()) out.push_back(r);
+    return out;
+  };
+  std::vector<std::vector<int>> groups;
+  for (int c = 0; c < n_; ++c) {
+    if (is_key[c] || named(c).size() != 1) continue;
+    std::vector<int> g{c};
+    for (std::size_t i = 0; i < g.size() && static_cast<int>(g.size()) < kGroup; ++i)
+      for (int r : named(g[i]))
+        if (static_cast<int>(g.size()) < kGroup && std::find(g.begin(), g.end(), r) == g.end()) g.push_back(r);
+    std::sort(g.begin(), g.end());
+    if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+  }
+  if (groups.empty()) return;
+  // The root's successors: (object, its cost from the start, the exit it leaves the robot at).
+  struct Child {
+    int k, leave;
+    double cost;
+  };
+  std::vector<Child> children;
+  for (int k = 0; k < n_; ++k)
+    for (const auto& rb : rbs_[k]) {
+      if (requirement_class(rb, k, n_) != 1) continue;
+      const double c = t_[start][rb.enter] + rb.cost;
+      auto it = std::find_if(children.begin(), children.end(), [&](const Child& ch) { return ch.k == k && ch.leave == rb.leave; });
+      if (it == children.end()) children.push_back({k, rb.leave, c});
+      else it->cost = std::min(it->cost, c);
+    }
+  auto values = [&](std::vector<double>& out) {
+    out.clear();
+    out.push_back(lower_bound(ObjectSet(n_), start));
+    ObjectSet s(n_);
+    for (const auto& ch : children) {
+      s.add(ch.k);
+      out.push_back(ch.cost + lower_bound(s, ch.leave));
+      s.remove(ch.k);
+    }
+  };
+  const double tol = 1e-9;
+  std::vector<double> now, with;
+  values(now);
+  std::vector<std::pair<double, int>> gains;  // (-gain, group)
+  for (int i = 0; i < static_cast<int>(groups.size()); ++i) {
+    if (base.size() + groups[i].size() > static_cast<std::size_t>(KeyRoutes::kMaxAllKeys)) continue;
+    std::vector<int> keys = base;
+    keys.insert(keys.end(), groups[i].begin(), groups[i].end());
+    set_keys(keys, split);
+    values(with);
+    double gain = 0.0;
+    bool lower = false;
+    for (std::size_t j = 0; j < now.size(); ++j) {
+      lower = lower || with[j] < now[j] - tol * (1.0 + std::fabs(now[j]));
+      gain += std::max(0.0, with[j] - now[j]);
+    }
+    if (!lower && gain > tol * (1.0 + now[0])) gains.push_back({-gain, i});
+  }
+  std::sort(gains.begin(), gains.end());
+  std::vector<int> keys = base;
+  for (const auto& [neg, i] : gains) {
+    std::vector<int> more = keys;
+    for (int k : groups[i])
+      if (std::find(more.begin(), more.end(), k) == more.end()) more.push_back(k);
+    if (more.size() == keys.size() || more.size() > static_cast<std::size_t>(KeyRoutes::kMaxAllKeys)) continue;
+    set_keys(more, split);
+    values(with);
+    bool lower = false;
+    for (std::size_t j = 0; j < now.size(); ++j) lower = lower || with[j] < now[j] - tol * (1.0 + std::fabs(now[j]));
+    if (lower) continue;
+    keys = more;
+    now = with;
+  }
+  set_keys(keys, split);
 }
 
 // The key term's frame for the set `removed` (its remaining objects `rem`):

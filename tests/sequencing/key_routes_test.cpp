@@ -13,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <stdexcept>
 #include <vector>
 
 using crp_test::check_frame;
@@ -58,10 +59,10 @@ TEST_CASE("key routes with imposed keys and split keys stay below the exact cost
     CostToGo opt(in);
     const int n = p.num_objects();
     const crp::exact::BoundModel b3(p, crp::exact::kBoundLandmarks);
-    // Key sets: every object (up to six), and two or three objects picked by the seed.
+    // Key sets: every object (up to KeyRoutes::kMaxAllKeys), and two or three objects picked by the seed.
     std::vector<std::vector<int>> sets;
     std::vector<int> all;
-    for (int k = 0; k < n && k < crp::exact::KeyRoutes::kMaxKeys; ++k) all.push_back(k);
+    for (int k = 0; k < n && k < crp::exact::KeyRoutes::kMaxAllKeys; ++k) all.push_back(k);
     sets.push_back(all);
     sets.push_back({static_cast<int>(seed % n), static_cast<int>((seed / 7 + 1) % n)});
     if (n >= 3) sets.push_back({static_cast<int>((seed + 1) % n), static_cast<int>((seed + 2) % n), static_cast<int>(seed % n)});
@@ -125,4 +126,55 @@ TEST_CASE("Lemma 1 in miniature with three exits: the chosen keys make the root'
   crp::exact::BoundModel nosplit(p, crp::exact::kBoundKeys);
   nosplit.set_keys({0, 4, 5, 6, 7}, -1);
   CHECK(nosplit.lower_bound(none, 0) == Approx(40.0));
+}
+
+TEST_CASE("a lock group joins the keys when it raises a successor of the root: a unit clause in miniature") {
+  // Exits M (start), L, R; travel M-L = M-R = 10, L-R = 20. One variable
+  // and the unit clause (not x) on the right: cR waits for its only
+  // connection yel, which waits for O (at M) or for cR (at R); O's cheap
+  // part waits for yel, and after the cap O can also go on the way
+  // M -> R or R -> M. OPT = 44: O the dear way (4), then P, the cap, yel,
+  // and M -> L -> M -> R -> M. Taking G first (4) costs 48: O must still go,
+  // dearly, or by a route that visits R, M and R again in that order.
+  crp::Instance in;
+  in.name = "unit-clause-lock";
+  in.exits = {"M", "L", "R"};
+  in.exit_travel = {{0, 10, 10}, {10, 0, 20}, {10, 20, 0}};
+  // 0 cap, 1 P, 2 G, 3 O, 4 yel, 5 cR, 6 grayR, 7 cL, 8 grayL
+  in.objects.push_back(object("cap", {crp::Option{0, 0, 0.0, {1}}, crp::Option{1, 2, 20.0, {}}, crp::Option{2, 1, 20.0, {}}}));
+  in.objects.push_back(object("P", {crp::Option{0, 0, 0.0, {2}}, crp::Option{0, 0, 0.0, {3}}}));
+  in.objects.push_back(object("G", {crp::Option{0, 0, 4.0, {}}, crp::Option{0, 0, 0.0, {0}}}));
+  in.objects.push_back(object("O", {crp::Option{0, 0, 4.0, {}}, crp::Option{0, 0, 0.0, {4}}, crp::Option{0, 2, 10.0, {0}},
+                                    crp::Option{2, 0, 10.0, {0}}}));
+  in.objects.push_back(object("yel", {crp::Option{0, 0, 0.0, {3}}, crp::Option{2, 2, 0.0, {5, 0}}}));
+  in.objects.push_back(object("cR", {crp::Option{0, 0, 20.0, {4}}, crp::Option{2, 2, 0.0, {4, 0}}}));
+  in.objects.push_back(object("grayR", {crp::Option{0, 0, 0.0, {5}}}));
+  in.objects.push_back(object("cL", {crp::Option{1, 1, 0.0, {0}}, crp::Option{0, 0, 20.0, {}}}));
+  in.objects.push_back(object("grayL", {crp::Option{0, 0, 0.0, {7}}}));
+  const crp::AbstractProblem p(in);
+  CostToGo opt(in);
+  REQUIRE(opt(0u, 0) == Approx(44.0));
+  REQUIRE(opt(1u << 2, 0) == Approx(44.0));  // after G: 4 + 44 in all
+  const crp::ObjectSet none(9);
+  const crp::ObjectSet after_g = set_of(1u << 2, 9);
+  const crp::exact::BoundModel b3(p, crp::exact::kBoundLandmarks), b4(p, crp::exact::kBoundKeys);
+  const auto& keys = b4.key_routes().keys();
+  INFO("keys: " << keys.size());
+  for (int k : {3, 4}) CHECK(std::find(keys.begin(), keys.end(), k) != keys.end());
+  CHECK(b4.lower_bound(none, 0) == Approx(44.0));
+  CHECK(b4.lower_bound(after_g, 0) == Approx(44.0));
+  // The same keys without the group: the successor's bound stays lower.
+  std::vector<int> base;
+  for (int k : keys)
+    if (k != 3 && k != 4) base.push_back(k);
+  crp::exact::BoundModel without(p, crp::exact::kBoundKeys);
+  without.set_keys(base, b4.key_routes().split_object());
+  CHECK(without.lower_bound(after_g, 0) < 44.0 - 1.0);
+  long long checked = 0;
+  check_everywhere(in, p, b4, b3, opt, checked);
+  CHECK(checked > 500);
+  // Keys are distinct objects, with the split key among them.
+  crp::exact::BoundModel bad(p, crp::exact::kBoundKeys);
+  CHECK_THROWS_AS(bad.set_keys({0, 5, 5}, -1), std::invalid_argument);
+  CHECK_THROWS_AS(bad.set_keys({0, 5}, 6), std::invalid_argument);
 }
