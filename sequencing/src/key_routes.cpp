@@ -8,7 +8,9 @@
 // (so one literal object per variable is removed the dear way) or by its
 // outer handle (so the robot visits L again after it). A key route follows a
 // few key objects exactly; the rest keep the level-1 terms, and the landmarks
-// are recomputed per class of the split key.
+// are recomputed per class of the split key. Lock groups (small requirement
+// chains, such as a unit clause's) join the keys when they raise the bounds
+// one move after the root, where a failed clause first costs something.
 #include "exact_common.hpp"
 
 #include <algorithm>
