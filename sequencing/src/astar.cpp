@@ -83,6 +83,10 @@ class Search {
   bool lifted_by_balance(const Entry& top);
   void expand(const Entry& top);
   void relax(const Entry& top, const Move& m, int depth);
+  void complete(std::uint32_t id, int e, const Move& m);
+  void open_state(int e2, double g2, double f2);
+  std::int64_t store(int e2, double g2, double f);
+  void follow_chain(const Entry& top, Move m, int depth);
   void improve_from(std::uint32_t id, int e);
   Result finish_stopped(Result r);
 
@@ -99,7 +103,8 @@ class Search {
   SetTable nodes_;
   std::vector<Entry> heap_;
   ObjectSet cur_, next_;     // the set being expanded and its successor
-  std::vector<Move> moves_;
+  std::vector<Move> moves_, chain_moves_;
+  bool views_checked_ = false;  // the 4096-expansion check of the views and landmarks is done
   std::vector<Step> incumbent_;
   double ub_ = kInf;
   double lost_f_ = kInf;     // least f of a state dropped at the memory cap
@@ -278,12 +283,12 @@ void Search::expand(const Entry& top) {
   moves_.clear();
   p_.available(cur_, moves_);
   if (cfg_.free_removal) {
-    // Free-removal rule: the first free move is the only successor.
+    // Free-removal rule: the first free move is the only successor, and the
+    // chain of such moves is followed at once.
     for (const auto& m : moves_)
       if (exact::is_free_removal(bounds_, m, e)) {
-        const Move keep = m;
-        moves_.assign(1, keep);
-        break;
+        follow_chain(top, m, depth);
+        return;
       }
   }
   bounds_.prepare(cur_, e, frame_, potentials_);
@@ -291,12 +296,16 @@ void Search::expand(const Entry& top) {
   // under 1% of the successors' bounds after 4096 expansions (gadget
   // instances, where the exit-visiting bound is already the stronger), it
   // is switched off. Dropping a view only lowers h: still admissible.
-  if (potentials_ && budget_.expanded() == 4096 && frame_.last_view_won * 100 < frame_.bounded) potentials_ = false;
+  // (Checked once, at the first expansion past 4096 that prepares a frame:
+  // expansions that start a forced chain prepare none.)
+  const bool check = !views_checked_ && budget_.expanded() >= 4096;
+  views_checked_ = views_checked_ || check;
+  if (potentials_ && check && frame_.last_view_won * 100 < frame_.bounded) potentials_ = false;
   // The same for the landmarks: with acyclic requirements their value is 0
   // everywhere (every object's cheapest option in V can wait for its own
   // requirements' cheapest), so after 4096 expansions where under 1% of the
   // sets had a non-zero part, they are no longer computed.
-  if (budget_.expanded() == 4096 && bounds_.landmarks_possible() && frame_.landmark_frames * 100 < 4096)
+  if (check && bounds_.landmarks_possible() && frame_.landmark_frames * 100 < 4096)
     bounds_.drop_landmarks();
   for (const auto& m : moves_) relax(top, m, depth);
 }
@@ -309,25 +318,43 @@ void Search::relax(const Entry& top, const Move& m, int depth) {
   const double g2 = top.g + p_.travel(e, m.enter) + m.cost;
   if (g2 >= ub_) return;
   if (depth + 1 == n_) {  // a complete plan, better than the incumbent
-    incumbent_ = path_to(top.set, e);
-    incumbent_.push_back(Step{m.object, m.option, m.enter, m.leave, p_.travel(e, m.enter) + m.cost});
-    ub_ = plan_cost(p_, incumbent_);
+    complete(top.set, e, m);
     return;
   }
   next_ = cur_;
   next_.add(m.object);
   const int e2 = m.leave;
-  const double f2 = g2 + bounds_.successor(frame_, m.object, e2, m.enter);
+  open_state(e2, g2, g2 + bounds_.successor(frame_, m.object, e2, m.enter));
+}
+
+// The incumbent becomes the plan to (id, e) followed by m.
+void Search::complete(std::uint32_t id, int e, const Move& m) {
+  incumbent_ = path_to(id, e);
+  incumbent_.push_back(Step{m.object, m.option, m.enter, m.leave, p_.travel(e, m.enter) + m.cost});
+  ub_ = plan_cost(p_, incumbent_);
+}
+
+// (next_, e2) reached with cost g2 and bound f2: stored open and pushed,
+// unless a stored cost as good, a dominating exit or the memory cap stops it.
+void Search::open_state(int e2, double g2, double f2) {
   if (f2 >= ub_) return;
+  const std::int64_t id = store(e2, g2, f2);
+  if (id < 0) return;
+  push(Entry{f2, g2, static_cast<std::uint32_t>(id), static_cast<std::uint32_t>(e2)});
+}
+
+// Stores g2 for (next_, e2), open; -1 (nothing stored) when the table holds
+// a cost as good, another exit dominates it, or there is no room.
+std::int64_t Search::store(int e2, double g2, double f) {
   const std::int64_t found = nodes_.find(next_);
   std::uint32_t id;
   if (found >= 0) {
     id = static_cast<std::uint32_t>(found);
-    if (g_of(id, e2) <= g2) return;
-    if (cfg_.dominance && dominated(id, e2, g2)) return;
-    if (!room_for(f2)) return;
+    if (g_of(id, e2) <= g2) return -1;
+    if (cfg_.dominance && dominated(id, e2, g2)) return -1;
+    if (!room_for(f)) return -1;
   } else {
-    if (!room_for(f2)) return;
+    if (!room_for(f)) return -1;
     bool ins = false;
     id = nodes_.insert(next_, &ins);
     std::uint64_t* np = nodes_.payload(id);
@@ -336,7 +363,51 @@ void Search::relax(const Entry& top, const Move& m, int depth) {
   std::uint64_t* np = nodes_.payload(id);
   if (g_of_word(np[e2]) == kInf) ++stored_;
   np[e2] = open_word(g2);  // open (again)
-  push(Entry{f2, g2, id, static_cast<std::uint32_t>(e2)});
+  return id;
+}
+
+// A forced chain (docs/solvers.md "The free-removal rule"): the free move m
+// is the only successor of (cur_, e), and the rule applies again at each
+// state it leads to. The states inside the chain are stored closed with
+// their costs (plans are rebuilt through them) but get no bound and no heap
+// entry; the first state with no free move is opened with its bound from
+// scratch, and never below f: an optimal completion from the chain's start
+// runs through the chain (the rule's proof), so the true f cannot drop.
+void Search::follow_chain(const Entry& top, Move m, int depth) {
+  std::uint32_t id = top.set;
+  int at = exit_of(top);
+  double g = top.g;
+  next_ = cur_;
+  for (;;) {
+    const double g2 = g + p_.travel(at, m.enter) + m.cost;
+    if (g2 >= ub_) return;
+    if (depth + 1 == n_) {
+      complete(id, at, m);
+      return;
+    }
+    next_.add(m.object);
+    ++depth;
+    at = m.leave;
+    chain_moves_.clear();
+    p_.available(next_, chain_moves_);
+    const Move* free = nullptr;
+    for (const auto& c : chain_moves_)
+      if (exact::is_free_removal(bounds_, c, at)) {
+        free = &c;
+        break;
+      }
+    if (free == nullptr) {
+      open_state(at, g2, std::max(top.f, g2 + bounds_.lower_bound(next_, at)));
+      return;
+    }
+    m = *free;
+    const std::int64_t inner = store(at, g2, top.f);
+    if (inner < 0) return;
+    std::uint64_t* pay = nodes_.payload(static_cast<std::uint64_t>(inner));
+    pay[at] = closed_of(g2);
+    id = static_cast<std::uint32_t>(inner);
+    g = g2;
+  }
 }
 
 // Stopped: the least f on the open list is a proven lower bound. Tries to

@@ -204,10 +204,13 @@ TEST_CASE("experiment shards partition the sweep") {
 
 TEST_CASE("experiment skip rule: a failed case fails its point and every larger n") {
   ExperimentSpec s = tiny("fig12");
-  s.solvers = {"astar"};
+  // Counted: without the free-removal rule (whose forced chains can finish a
+  // one-exit plan within the root's expansion) astar cannot prove an
+  // 8-object optimum in one expansion.
+  s.solvers = {"astar:free_removal=0"};
   s.sizes = {3, 8};
   s.seeds = {1, 2, 3};
-  s.max_expansions = 1;  // counted: astar cannot prove an 8-object optimum in one expansion
+  s.max_expansions = 1;
   const auto rows = sweep(s);
   REQUIRE(rows.size() == 6);
   int first_fail = -1;

@@ -285,3 +285,35 @@ TEST_CASE("the free-removal rule without the travel term would be unsound") {
   const crp::exact::BoundModel bm2(p2, crp::exact::kBoundExits);
   CHECK(crp::exact::is_free_removal(bm2, ostar, 0));
 }
+
+TEST_CASE("a forced chain of free removals is followed within one expansion") {
+  // Exits M and L. Eight objects, each M->M at cost 1 or L->L at cost 1:
+  // every removal at M is free (docs/solvers.md "The free-removal rule"),
+  // so the root's expansion follows the chain of them. A ninth object that
+  // only goes at L ends the chain: that state is opened and expanded
+  // normally, and completes the plan (OPT = 8 + 5 + 1). Clustering is off
+  // (the objects are independent) and the bound is the simple one, so the
+  // root is not already proved by its bound.
+  Instance in = make(0, {"M", "L"}, {{0, 5}, {5, 0}});
+  for (int i = 0; i < 8; ++i) {
+    crp::Object o;
+    o.name = "o" + std::to_string(i);
+    o.options = {Option{0, 0, 1.0, {}}, Option{1, 1, 1.0, {}}};
+    in.objects.push_back(o);
+  }
+  crp::Object far;
+  far.name = "far";
+  far.options = {Option{1, 1, 1.0, {}}};
+  in.objects.push_back(far);
+  const crp::AbstractProblem p(in);
+  const auto r = run(p, "astar:clustering=0,bound=0");
+  REQUIRE(r.status == crp::Status::optimal);
+  CHECK(close(r.cost, 14.0));
+  REQUIRE(r.steps.size() == in.objects.size());
+  double sum = 0.0;
+  for (const auto& s : r.steps) sum += s.cost;
+  CHECK(close(sum, r.cost));
+  CHECK(r.steps.back().object == 8);  // the plan is rebuilt through the chain's inner states
+  CHECK(r.expanded == 2u);
+  CHECK(run(p, "astar:clustering=0,bound=0,free_removal=0").expanded > 8u);
+}
