@@ -104,7 +104,10 @@ class Search {
   std::vector<Entry> heap_;
   ObjectSet cur_, next_;     // the set being expanded and its successor
   std::vector<Move> moves_, chain_moves_;
-  bool views_checked_ = false;  // the 4096-expansion check of the views and landmarks is done
+  bool views_checked_ = false;
+  exact::BoundFrame end_frame_;  // prepared for (end_id_, end_exit_), the last forced chain's end
+  std::int64_t end_id_ = -1;
+  int end_exit_ = 0;  // the 4096-expansion check of the views and landmarks is done
   std::vector<Step> incumbent_;
   double ub_ = kInf;
   double lost_f_ = kInf;     // least f of a state dropped at the memory cap
@@ -291,7 +294,18 @@ void Search::expand(const Entry& top) {
         return;
       }
   }
-  bounds_.prepare(cur_, e, frame_, potentials_);
+  if (end_id_ >= 0 && static_cast<std::uint32_t>(end_id_) == top.set && end_exit_ == e) {
+    // The frame made at the end of a forced chain, for this very state; the
+    // counters stay with frame_.
+    std::swap(frame_, end_frame_);
+    frame_.bounded += end_frame_.bounded;
+    frame_.last_view_won += end_frame_.last_view_won;
+    frame_.landmark_frames += end_frame_.landmark_frames;
+    end_frame_.bounded = end_frame_.last_view_won = end_frame_.landmark_frames = 0;
+  } else {
+    bounds_.prepare(cur_, e, frame_, potentials_);
+  }
+  end_id_ = -1;
   // The reduced view costs an ascent per expansion; where it has decided
   // under 1% of the successors' bounds after 4096 expansions (gadget
   // instances, where the exit-visiting bound is already the stronger), it
@@ -397,7 +411,13 @@ void Search::follow_chain(const Entry& top, Move m, int depth) {
         break;
       }
     if (free == nullptr) {
-      open_state(at, g2, std::max(top.f, g2 + bounds_.lower_bound(next_, at)));
+      // The end's frame is kept: with ties going to the deeper state, it is
+      // often the next one expanded, which then needs no frame of its own.
+      bounds_.prepare(next_, at, end_frame_, potentials_);
+      const double f2 = std::max(top.f, g2 + bounds_.evaluate(end_frame_, at));
+      open_state(at, g2, f2);
+      end_id_ = nodes_.find(next_);
+      end_exit_ = at;
       return;
     }
     m = *free;
