@@ -4,8 +4,9 @@
 // clustering, independent groups solved apart) and sound pruning rules proved
 // in docs/solvers.md: an admissible, consistent bound (exact_common.hpp),
 // dominance between exits of the same set, and the free-removal rule.
-// Units: expanded = (set, exit) states expanded; stored = (set, exit) states
-// holding a finite cost at the end of the run.
+// Units: expanded = (set, exit) states expanded (the states inside a forced
+// chain of free removals are stored, not expanded); stored = (set, exit)
+// states holding a finite cost at the end of the run.
 #include "exact_common.hpp"
 #include "solvers.hpp"
 
