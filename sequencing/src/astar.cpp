@@ -85,7 +85,8 @@ class Search {
   void expand(const Entry& top);
   void relax(const Entry& top, const Move& m, int depth);
   void complete(std::uint32_t id, int e, const Move& m);
-  void open_state(int e2, double g2, double f2);
+  std::int64_t open_state(int e2, double g2, double f2);
+  const Move* first_free(const std::vector<Move>& moves, int e) const;
   std::int64_t store(int e2, double g2, double f);
   void follow_chain(const Entry& top, Move m, int depth);
   void improve_from(std::uint32_t id, int e);
@@ -105,10 +106,10 @@ class Search {
   std::vector<Entry> heap_;
   ObjectSet cur_, next_;     // the set being expanded and its successor
   std::vector<Move> moves_, chain_moves_;
-  bool views_checked_ = false;
+  bool views_checked_ = false;   // the 4096-expansion check of the views and landmarks is done
   exact::BoundFrame end_frame_;  // prepared for (end_id_, end_exit_), the last forced chain's end
   std::int64_t end_id_ = -1;
-  int end_exit_ = 0;  // the 4096-expansion check of the views and landmarks is done
+  int end_exit_ = 0;
   std::vector<Step> incumbent_;
   double ub_ = kInf;
   double lost_f_ = kInf;     // least f of a state dropped at the memory cap
@@ -289,11 +290,10 @@ void Search::expand(const Entry& top) {
   if (cfg_.free_removal) {
     // Free-removal rule: the first free move is the only successor, and the
     // chain of such moves is followed at once.
-    for (const auto& m : moves_)
-      if (exact::is_free_removal(bounds_, m, e)) {
-        follow_chain(top, m, depth);
-        return;
-      }
+    if (const Move* m = first_free(moves_, e)) {
+      follow_chain(top, *m, depth);
+      return;
+    }
   }
   if (end_id_ >= 0 && static_cast<std::uint32_t>(end_id_) == top.set && end_exit_ == e) {
     // The frame made at the end of a forced chain, for this very state; the
@@ -350,12 +350,21 @@ void Search::complete(std::uint32_t id, int e, const Move& m) {
 }
 
 // (next_, e2) reached with cost g2 and bound f2: stored open and pushed,
-// unless a stored cost as good, a dominating exit or the memory cap stops it.
-void Search::open_state(int e2, double g2, double f2) {
-  if (f2 >= ub_) return;
+// unless the incumbent, a stored cost as good, a dominating exit or the
+// memory cap stops it. Returns the state's id, or -1 when not pushed.
+std::int64_t Search::open_state(int e2, double g2, double f2) {
+  if (f2 >= ub_) return -1;
   const std::int64_t id = store(e2, g2, f2);
-  if (id < 0) return;
-  push(Entry{f2, g2, static_cast<std::uint32_t>(id), static_cast<std::uint32_t>(e2)});
+  if (id >= 0) push(Entry{f2, g2, static_cast<std::uint32_t>(id), static_cast<std::uint32_t>(e2)});
+  return id;
+}
+
+// The first move of `moves` that the free-removal rule allows with the
+// robot at e, or null.
+const Move* Search::first_free(const std::vector<Move>& moves, int e) const {
+  for (const auto& m : moves)
+    if (exact::is_free_removal(bounds_, m, e)) return &m;
+  return nullptr;
 }
 
 // Stores g2 for (next_, e2), open; -1 (nothing stored) when the table holds
@@ -405,19 +414,13 @@ void Search::follow_chain(const Entry& top, Move m, int depth) {
     at = m.leave;
     chain_moves_.clear();
     p_.available(next_, chain_moves_);
-    const Move* free = nullptr;
-    for (const auto& c : chain_moves_)
-      if (exact::is_free_removal(bounds_, c, at)) {
-        free = &c;
-        break;
-      }
+    const Move* free = first_free(chain_moves_, at);
     if (free == nullptr) {
       // The end's frame is kept: with ties going to the deeper state, it is
       // often the next one expanded, which then needs no frame of its own.
       bounds_.prepare(next_, at, end_frame_, potentials_);
       const double f2 = std::max(top.f, g2 + bounds_.evaluate(end_frame_, at));
-      open_state(at, g2, f2);
-      end_id_ = nodes_.find(next_);
+      end_id_ = open_state(at, g2, f2);
       end_exit_ = at;
       return;
     }

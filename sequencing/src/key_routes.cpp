@@ -255,10 +255,11 @@ void BoundModel::choose_keys(int start) {
   if (keys_.active()) add_lock_groups(start);
 }
 
-// Lock groups (docs/solvers.md "Key routes"): a small set of objects closed
-// under the requirements their bounds name (keys aside), such as a clause
-// that waits for its only connection, which waits for the clause or for the
-// literal object, whose cheap part waits for that connection. The root
+// Lock groups (docs/solvers.md "Key routes"): from an object whose bounds
+// name exactly one non-key object, the objects named breadth first, up to
+// kGroup of them, such as a clause that waits for its only connection,
+// which waits for the clause or for the literal object, whose cheap part
+// waits for that connection. The root
 // does not need such a group: the cost it locks in appears only after a
 // move, such as the other literal object going first. So a group is judged
 // one move deep: by the bounds of the root's successors (each object that
@@ -317,6 +318,11 @@ void BoundModel::add_lock_groups(int start) {
   const double tol = 1e-9;
   std::vector<double> now, with;
   values(now);
+  auto lowers = [&] {  // some value of `with` is below its value in `now`
+    for (std::size_t j = 0; j < now.size(); ++j)
+      if (with[j] < now[j] - tol * (1.0 + std::fabs(now[j]))) return true;
+    return false;
+  };
   std::vector<std::pair<double, int>> gains;  // (-gain, group)
   for (int i = 0; i < static_cast<int>(groups.size()); ++i) {
     if (base.size() + groups[i].size() > static_cast<std::size_t>(KeyRoutes::kMaxAllKeys)) continue;
@@ -325,12 +331,8 @@ void BoundModel::add_lock_groups(int start) {
     set_keys(keys, split);
     values(with);
     double gain = 0.0;
-    bool lower = false;
-    for (std::size_t j = 0; j < now.size(); ++j) {
-      lower = lower || with[j] < now[j] - tol * (1.0 + std::fabs(now[j]));
-      gain += std::max(0.0, with[j] - now[j]);
-    }
-    if (!lower && gain > tol * (1.0 + now[0])) gains.push_back({-gain, i});
+    for (std::size_t j = 0; j < now.size(); ++j) gain += std::max(0.0, with[j] - now[j]);
+    if (!lowers() && gain > tol * (1.0 + now[0])) gains.push_back({-gain, i});
   }
   std::sort(gains.begin(), gains.end());
   std::vector<int> keys = base;
@@ -341,9 +343,7 @@ void BoundModel::add_lock_groups(int start) {
     if (more.size() == keys.size() || more.size() > static_cast<std::size_t>(KeyRoutes::kMaxAllKeys)) continue;
     set_keys(more, split);
     values(with);
-    bool lower = false;
-    for (std::size_t j = 0; j < now.size(); ++j) lower = lower || with[j] < now[j] - tol * (1.0 + std::fabs(now[j]));
-    if (lower) continue;
+    if (lowers()) continue;
     keys = more;
     now = with;
   }
