@@ -4,9 +4,12 @@
 // clustering, independent groups solved apart) and sound pruning rules proved
 // in docs/solvers.md: an admissible, consistent bound (exact_common.hpp),
 // dominance between exits of the same set, and the free-removal rule.
-// Units: expanded = (set, exit) states expanded (the states inside a forced
-// chain of free removals are stored, not expanded); stored = (set, exit)
-// states holding a finite cost at the end of the run.
+// With static costs, runs of loop removals at one exit are searched in a
+// canonical order only (docs/solvers.md "Canonical runs"): a state is then
+// (set, exit, F), F the objects its run may no longer take by a loop.
+// Units: expanded = states expanded (the states inside a forced chain of
+// free removals are stored, not expanded); stored = states holding a finite
+// cost at the end of the run.
 #include "exact_common.hpp"
 #include "solvers.hpp"
 
@@ -15,6 +18,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace crp {
 namespace {
@@ -33,10 +37,26 @@ std::uint64_t closed_of(double g) { return std::bit_cast<std::uint64_t>(-g); }
 
 struct Entry {
   double f, g;
-  std::uint32_t set, exit;  // exit: the exit index, plus kBalanced once the balance bound is in f
+  // exit: the exit index, plus kBalanced once the balance bound is in f,
+  // plus kRestricted when `set` is a record of the restricted table.
+  std::uint32_t set, exit;
 };
 constexpr std::uint32_t kBalanced = 1u << 31;
-int exit_of(const Entry& en) { return static_cast<int>(en.exit & ~kBalanced); }
+constexpr std::uint32_t kRestricted = 1u << 30;
+int exit_of(const Entry& en) { return static_cast<int>(en.exit & ~(kBalanced | kRestricted)); }
+bool restricted(const Entry& en) { return (en.exit & kRestricted) != 0; }
+
+// A stored state as one word: restricted flag, exit, record id (parents of
+// restricted states, and of the states they lead to).
+using StateRef = std::uint64_t;
+constexpr StateRef kRefRestricted = StateRef{1} << 63;
+StateRef ref_of(bool r, int exit, std::uint32_t id) {
+  return (r ? kRefRestricted : 0) | (static_cast<StateRef>(exit) << 32) | id;
+}
+StateRef ref_of(const Entry& en) { return ref_of(restricted(en), exit_of(en), en.set); }
+bool ref_restricted(StateRef r) { return (r & kRefRestricted) != 0; }
+int ref_exit(StateRef r) { return static_cast<int>((r >> 32) & 0xffff); }
+std::uint32_t ref_id(StateRef r) { return static_cast<std::uint32_t>(r); }
 // Heap order: least f first; ties: larger g (deeper), then lower ids.
 bool worse(const Entry& a, const Entry& b) {
   if (a.f != b.f) return a.f > b.f;
@@ -52,22 +72,37 @@ class Search {
         bounds_(p, cfg.bound, cfg.ascent), nodes_(n_, E_), cur_(n_), next_(n_) {
     balance_on_ = cfg.balance && E_ >= 2 && E_ <= exact::kMaxBoundExits;
     if (balance_on_) balance_ = exact::BalanceBound(p);
+    init_canonical();
   }
 
   Result run();
 
  private:
   double g_of(std::uint64_t id, int x) const { return g_of_word(nodes_.payload(id)[x]); }
+  // The g word of a stored state (either table).
+  std::uint64_t& word_of(StateRef r) {
+    return ref_restricted(r) ? fnodes_.payload(ref_id(r))[0] : nodes_.payload(ref_id(r))[ref_exit(r)];
+  }
+  double g_of(StateRef r) const {
+    return g_of_word(ref_restricted(r) ? fnodes_.payload(ref_id(r))[0] : nodes_.payload(ref_id(r))[ref_exit(r)]);
+  }
+  void read_set(StateRef r, ObjectSet& s) const;
+  void read_state(const Entry& en);
   bool dominated(std::uint64_t id, int e, double g) const;
+  bool dominated_restricted(const ObjectSet& s, int e, double g) const;
   bool step_back(ObjectSet& s, int& at, double& g, bool closed_only, std::vector<Step>& rev) const;
-  std::vector<Step> path_to(std::uint32_t id, int e) const;
-  std::uint64_t bytes() const { return nodes_.bytes() + heap_.capacity() * sizeof(Entry); }
+  bool step_to(StateRef parent, ObjectSet& s, int& at, double& g, std::vector<Step>& rev) const;
+  std::vector<Step> path_to(StateRef r) const;
+  std::uint64_t bytes() const {
+    return nodes_.bytes() + fnodes_.bytes() + main_parent_.size() * kParentEntryBytes + heap_.capacity() * sizeof(Entry);
+  }
   // Room for one more state (a possible table block, index rebuild and heap
   // doubling) within the memory cap; otherwise the search stops and the
   // state's f stays in the answer's lower bound.
   bool room_for(double f) {
     const std::uint64_t heap_growth = heap_.size() == heap_.capacity() ? next_heap_capacity() * sizeof(Entry) : 0;
-    if (budget_.hold(stored_, bytes() + nodes_.growth_bytes() + heap_growth)) return true;
+    const std::uint64_t table_growth = nodes_.growth_bytes() + (canon_ ? fnodes_.growth_bytes() : 0);
+    if (budget_.hold(stored_, bytes() + table_growth + heap_growth)) return true;
     lost_f_ = std::min(lost_f_, f);
     return false;
   }
@@ -83,14 +118,21 @@ class Search {
   bool next_open(Entry& top);
   bool lifted_by_balance(const Entry& top);
   void expand(const Entry& top);
-  void relax(const Entry& top, const Move& m, int depth);
-  void complete(std::uint32_t id, int e, const Move& m);
-  std::int64_t open_state(int e2, double g2, double f2);
+  void relax(const Entry& top, const Move& m, int depth, bool to_restricted);
+  void complete(StateRef from, const Move& m);
+  std::int64_t open_state(int e2, double g2, double f2, bool to_restricted, StateRef parent);
   const Move* first_free(const std::vector<Move>& moves, int e) const;
-  std::int64_t store(int e2, double g2, double f);
+  std::int64_t store(int e2, double g2, double f, bool to_restricted, StateRef parent);
+  std::int64_t store_restricted(int e2, double g2, double f, StateRef parent);
   void follow_chain(const Entry& top, Move m, int depth);
-  void improve_from(std::uint32_t id, int e);
+  void improve_from(StateRef r);
   Result finish_stopped(Result r);
+  // Canonical runs (docs/solvers.md "Canonical runs").
+  void init_canonical();
+  bool orderable(int k, int x) const { return orderable_[static_cast<std::size_t>(k) * E_ + x] != 0; }
+  void loops_at(int e);
+  bool child_restriction(const Move& m, int e);
+  void make_fkey(const ObjectSet& s, const ObjectSet& f, int e);
 
   const Problem& p_;
   kit::AstarConfig cfg_;
@@ -107,13 +149,26 @@ class Search {
   ObjectSet cur_, next_;     // the set being expanded and its successor
   std::vector<Move> moves_, chain_moves_;
   bool views_checked_ = false;   // the 4096-expansion check of the views and landmarks is done
-  exact::BoundFrame end_frame_;  // prepared for (end_id_, end_exit_), the last forced chain's end
+  exact::BoundFrame end_frame_;  // prepared for end_ref_ (while end_id_ >= 0), the last forced chain's end
   std::int64_t end_id_ = -1;
-  int end_exit_ = 0;
   std::vector<Step> incumbent_;
   double ub_ = kInf;
   double lost_f_ = kInf;     // least f of a state dropped at the memory cap
   std::uint64_t stored_ = 0, peak_ = 0;
+  // Canonical runs. A restricted state (S, e, F), F not empty, is a record
+  // of fnodes_ keyed by S's words, F's words and e, with two payload words:
+  // its g (closed flag as above) and its parent's StateRef (the plan is
+  // rebuilt along parents there). An unrestricted state reached from a
+  // restricted one keeps that parent in main_parent_ (by id * E + exit).
+  static constexpr std::uint64_t kParentEntryBytes = 48;  // an unordered_map node and its bucket share
+  bool canon_ = false;
+  std::vector<char> orderable_;  // [k * E + x]: k has exactly one non-free loop option at x
+  SetTable fnodes_{1, 2};
+  int set_words_ = 0;
+  ObjectSet fkey_, cur_f_, next_f_;  // a restricted key; F of the state expanded and of its successor
+  std::vector<int> loops_;           // orderable objects with a loop at the expanded state's exit
+  std::unordered_map<std::uint64_t, StateRef> main_parent_;
+  StateRef end_ref_ = 0;             // the last forced chain's end (valid while end_id_ >= 0)
 };
 
 // (S, e) with cost g is dominated by (S, x) with cost g_x when
@@ -167,25 +222,89 @@ bool Search::step_back(ObjectSet& s, int& at, double& g, bool closed_only, std::
   return false;
 }
 
-std::vector<Step> Search::path_to(std::uint32_t id, int e) const {
+// One step from (s, at, g) to a known stored parent: the move of the one
+// object the parent's set lacks, leaving at `at`, with g(parent) +
+// travel*(parent's exit, enter) + cost <= g (the parent's g can only have
+// dropped since the child was stored).
+bool Search::step_to(StateRef parent, ObjectSet& s, int& at, double& g, std::vector<Step>& rev) const {
+  ObjectSet prev(n_);
+  read_set(parent, prev);
+  const int x = ref_exit(parent);
+  const double gx = g_of(parent);
+  int k = -1;
+  for (int j = 0; j < n_ && k < 0; ++j)
+    if (s.has(j) && !prev.has(j)) k = j;
+  if (k < 0 || gx == kInf) return false;
+  std::vector<Move> moves;
+  p_.available(prev, moves);
+  for (const auto& m : moves) {
+    if (m.object != k || m.leave != at || gx + p_.travel(x, m.enter) + m.cost > g) continue;
+    rev.push_back(Step{m.object, m.option, m.enter, m.leave, p_.travel(x, m.enter) + m.cost});
+    s = prev;
+    at = x;
+    g = gx;
+    return true;
+  }
+  return false;
+}
+
+std::vector<Step> Search::path_to(StateRef r) const {
   ObjectSet s(n_);
-  nodes_.read_key(id, s);
-  int at = e;
-  double g = g_of(id, e);
+  read_set(r, s);
+  int at = ref_exit(r);
+  double g = g_of(r);
+  bool in_restricted = ref_restricted(r);
+  StateRef cur = r;
   std::vector<Step> rev;
-  while (s.count() > 0)
-    if (!step_back(s, at, g, true, rev) && !step_back(s, at, g, false, rev))
+  while (s.count() > 0) {
+    if (in_restricted) {
+      const StateRef parent = fnodes_.payload(ref_id(cur))[1];
+      if (!step_to(parent, s, at, g, rev)) throw std::logic_error("astar: no stored parent (internal error)");
+      cur = parent;
+      in_restricted = ref_restricted(parent);
+      continue;
+    }
+    if (step_back(s, at, g, true, rev) || step_back(s, at, g, false, rev)) continue;
+    // An unrestricted state whose best parent is a restricted one.
+    const std::int64_t id = nodes_.find(s);
+    const auto it = id < 0 ? main_parent_.end() : main_parent_.find(static_cast<std::uint64_t>(id) * E_ + at);
+    if (it == main_parent_.end() || !step_to(it->second, s, at, g, rev))
       throw std::logic_error("astar: no stored predecessor (internal error)");
+    cur = it->second;
+    in_restricted = ref_restricted(cur);
+  }
   std::reverse(rev.begin(), rev.end());
   return rev;
 }
 
-// Completes state (id, e) greedily; keeps the plan if it beats the incumbent.
-void Search::improve_from(std::uint32_t id, int e) {
-  std::vector<Step> steps = path_to(id, e);
+void Search::read_set(StateRef r, ObjectSet& s) const {
+  if (!ref_restricted(r)) {
+    nodes_.read_key(ref_id(r), s);
+    return;
+  }
+  ObjectSet key(fkey_.size());
+  fnodes_.read_key(ref_id(r), key);
+  s.assign_words(key.data());
+}
+
+// cur_ (and cur_f_ when canonical) become the set (and F) of `en`.
+void Search::read_state(const Entry& en) {
+  if (!restricted(en)) {
+    nodes_.read_key(en.set, cur_);
+    if (canon_) std::fill(cur_f_.data(), cur_f_.data() + cur_f_.words(), std::uint64_t{0});
+    return;
+  }
+  fnodes_.read_key(en.set, fkey_);
+  cur_.assign_words(fkey_.data());
+  cur_f_.assign_words(fkey_.data() + set_words_);
+}
+
+// Completes a stored state greedily; keeps the plan if it beats the incumbent.
+void Search::improve_from(StateRef r) {
+  std::vector<Step> steps = path_to(r);
   ObjectSet s(n_);
-  nodes_.read_key(id, s);
-  if (kit::greedy_rollout(p_, s, e, steps, nullptr, &budget_) != kit::RolloutEnd::complete) return;
+  read_set(r, s);
+  if (kit::greedy_rollout(p_, s, ref_exit(r), steps, nullptr, &budget_) != kit::RolloutEnd::complete) return;
   const double c = plan_cost(p_, steps);
   if (c < ub_) {
     ub_ = c;
@@ -223,15 +342,16 @@ bool Search::next_open(Entry& top) {
     if (top.f >= ub_) return false;
     std::pop_heap(heap_.begin(), heap_.end(), worse);
     heap_.pop_back();
-    std::uint64_t* pay = nodes_.payload(top.set);
+    std::uint64_t& word = word_of(ref_of(top));
     const int e = exit_of(top);
-    if (closed_word(pay[e]) || g_of_word(pay[e]) != top.g) continue;  // stale
-    if (cfg_.dominance && dominated(top.set, e, top.g)) {
-      pay[e] = closed_of(top.g);
+    if (closed_word(word) || g_of_word(word) != top.g) continue;  // stale
+    const bool need_set = restricted(top) || balance_on_;
+    if (need_set) read_state(top);
+    if (cfg_.dominance && (restricted(top) ? dominated_restricted(cur_, e, top.g) : dominated(top.set, e, top.g))) {
+      word = closed_of(top.g);
       continue;
     }
     if (balance_on_ && !(top.exit & kBalanced)) {
-      nodes_.read_key(top.set, cur_);
       if (lifted_by_balance(top)) {  // back on the heap with a higher f, or dropped: not expanded
         if ((balance_lifts_ & 255) == 0 && !budget_.in_time()) return false;
         continue;
@@ -243,7 +363,7 @@ bool Search::next_open(Entry& top) {
       push(top);
       return false;
     }
-    pay[e] = closed_of(top.g);
+    word = closed_of(top.g);
     return true;
   }
   return false;
@@ -280,10 +400,11 @@ bool Search::lifted_by_balance(const Entry& top) {
 
 void Search::expand(const Entry& top) {
   const int e = exit_of(top);
+  const StateRef self = ref_of(top);
   // Periodic rollout: complete the state being expanded greedily, which
   // tightens the incumbent (pruning, and the plan returned if stopped).
-  if ((budget_.expanded() & 4095) == 0) improve_from(top.set, e);
-  nodes_.read_key(top.set, cur_);
+  if ((budget_.expanded() & 4095) == 0) improve_from(self);
+  read_state(top);
   const int depth = cur_.count();
   moves_.clear();
   p_.available(cur_, moves_);
@@ -295,7 +416,7 @@ void Search::expand(const Entry& top) {
       return;
     }
   }
-  if (end_id_ >= 0 && static_cast<std::uint32_t>(end_id_) == top.set && end_exit_ == e) {
+  if (end_id_ >= 0 && end_ref_ == self) {
     // The frame made at the end of a forced chain, for this very state; the
     // counters stay with frame_.
     std::swap(frame_, end_frame_);
@@ -322,40 +443,51 @@ void Search::expand(const Entry& top) {
   // sets had a non-zero part, they are no longer computed.
   if (check && bounds_.landmarks_possible() && frame_.landmark_frames * 100 < 4096)
     bounds_.drop_landmarks();
-  for (const auto& m : moves_) relax(top, m, depth);
+  if (canon_) loops_at(e);
+  for (const auto& m : moves_) {
+    bool to_restricted = false;
+    if (canon_) {
+      if (m.enter == e && m.leave == e && orderable(m.object, e) && cur_f_.has(m.object)) continue;
+      to_restricted = child_restriction(m, e);
+    }
+    relax(top, m, depth, to_restricted);
+  }
 }
 
-// Offers the successor of `top` by move `m` (the set has `depth` objects).
-// Its f is not raised to the parent's (pathmax): tried, it multiplied the
-// reopened states (docs/solvers.md "Balance bound").
-void Search::relax(const Entry& top, const Move& m, int depth) {
+// Offers the successor of `top` by move `m` (the set has `depth` objects),
+// restricted by next_f_ when `to_restricted`. Its f is not raised to the
+// parent's (pathmax): tried, it multiplied the reopened states
+// (docs/solvers.md "Balance bound").
+void Search::relax(const Entry& top, const Move& m, int depth, bool to_restricted) {
   const int e = exit_of(top);
   const double g2 = top.g + p_.travel(e, m.enter) + m.cost;
   if (g2 >= ub_) return;
   if (depth + 1 == n_) {  // a complete plan, better than the incumbent
-    complete(top.set, e, m);
+    complete(ref_of(top), m);
     return;
   }
   next_ = cur_;
   next_.add(m.object);
   const int e2 = m.leave;
-  open_state(e2, g2, g2 + bounds_.successor(frame_, m.object, e2, m.enter));
+  open_state(e2, g2, g2 + bounds_.successor(frame_, m.object, e2, m.enter), to_restricted, ref_of(top));
 }
 
-// The incumbent becomes the plan to (id, e) followed by m.
-void Search::complete(std::uint32_t id, int e, const Move& m) {
-  incumbent_ = path_to(id, e);
-  incumbent_.push_back(Step{m.object, m.option, m.enter, m.leave, p_.travel(e, m.enter) + m.cost});
+// The incumbent becomes the plan to `from` followed by m.
+void Search::complete(StateRef from, const Move& m) {
+  incumbent_ = path_to(from);
+  incumbent_.push_back(Step{m.object, m.option, m.enter, m.leave, p_.travel(ref_exit(from), m.enter) + m.cost});
   ub_ = plan_cost(p_, incumbent_);
 }
 
-// (next_, e2) reached with cost g2 and bound f2: stored open and pushed,
-// unless the incumbent, a stored cost as good, a dominating exit or the
-// memory cap stops it. Returns the state's id, or -1 when not pushed.
-std::int64_t Search::open_state(int e2, double g2, double f2) {
+// (next_, e2) (restricted by next_f_ when `to_restricted`) reached from
+// `parent` with cost g2 and bound f2: stored open and pushed, unless the
+// incumbent, a stored cost as good, a dominating state or the memory cap
+// stops it. Returns the state's id, or -1 when not pushed.
+std::int64_t Search::open_state(int e2, double g2, double f2, bool to_restricted, StateRef parent) {
   if (f2 >= ub_) return -1;
-  const std::int64_t id = store(e2, g2, f2);
-  if (id >= 0) push(Entry{f2, g2, static_cast<std::uint32_t>(id), static_cast<std::uint32_t>(e2)});
+  const std::int64_t id = store(e2, g2, f2, to_restricted, parent);
+  if (id >= 0)
+    push(Entry{f2, g2, static_cast<std::uint32_t>(id), static_cast<std::uint32_t>(e2) | (to_restricted ? kRestricted : 0)});
   return id;
 }
 
@@ -369,7 +501,8 @@ const Move* Search::first_free(const std::vector<Move>& moves, int e) const {
 
 // Stores g2 for (next_, e2), open; -1 (nothing stored) when the table holds
 // a cost as good, another exit dominates it, or there is no room.
-std::int64_t Search::store(int e2, double g2, double f) {
+std::int64_t Search::store(int e2, double g2, double f, bool to_restricted, StateRef parent) {
+  if (to_restricted) return store_restricted(e2, g2, f, parent);
   const std::int64_t found = nodes_.find(next_);
   std::uint32_t id;
   if (found >= 0) {
@@ -387,6 +520,29 @@ std::int64_t Search::store(int e2, double g2, double f) {
   std::uint64_t* np = nodes_.payload(id);
   if (g_of_word(np[e2]) == kInf) ++stored_;
   np[e2] = open_word(g2);  // open (again)
+  if (canon_) {
+    const std::uint64_t slot = static_cast<std::uint64_t>(id) * E_ + e2;
+    if (ref_restricted(parent))
+      main_parent_[slot] = parent;
+    else if (!main_parent_.empty())
+      main_parent_.erase(slot);
+  }
+  return id;
+}
+
+// The restricted twin of store(): (next_, e2, next_f_).
+std::int64_t Search::store_restricted(int e2, double g2, double f, StateRef parent) {
+  if (cfg_.dominance && dominated_restricted(next_, e2, g2)) return -1;
+  make_fkey(next_, next_f_, e2);
+  const std::int64_t found = fnodes_.find(fkey_);
+  if (found >= 0 && g_of_word(fnodes_.payload(static_cast<std::uint64_t>(found))[0]) <= g2) return -1;
+  if (!room_for(f)) return -1;
+  bool ins = false;
+  const std::uint32_t id = fnodes_.insert(fkey_, &ins);
+  std::uint64_t* np = fnodes_.payload(id);
+  if (ins) ++stored_;
+  np[0] = open_word(g2);
+  np[1] = parent;
   return id;
 }
 
@@ -397,8 +553,12 @@ std::int64_t Search::store(int e2, double g2, double f) {
 // entry; the first state with no free move is opened with its bound from
 // scratch, and never below f: an optimal completion from the chain's start
 // runs through the chain (the rule's proof), so the true f cannot drop.
+// Free moves leave a run's restriction as it is (docs/solvers.md
+// "Canonical runs").
 void Search::follow_chain(const Entry& top, Move m, int depth) {
-  std::uint32_t id = top.set;
+  StateRef at_ref = ref_of(top);
+  const bool r = restricted(top);
+  if (r) next_f_ = cur_f_;
   int at = exit_of(top);
   double g = top.g;
   next_ = cur_;
@@ -406,7 +566,7 @@ void Search::follow_chain(const Entry& top, Move m, int depth) {
     const double g2 = g + p_.travel(at, m.enter) + m.cost;
     if (g2 >= ub_) return;
     if (depth + 1 == n_) {
-      complete(id, at, m);
+      complete(at_ref, m);
       return;
     }
     next_.add(m.object);
@@ -420,16 +580,15 @@ void Search::follow_chain(const Entry& top, Move m, int depth) {
       // often the next one expanded, which then needs no frame of its own.
       bounds_.prepare(next_, at, end_frame_, potentials_);
       const double f2 = std::max(top.f, g2 + bounds_.evaluate(end_frame_, at));
-      end_id_ = open_state(at, g2, f2);
-      end_exit_ = at;
+      end_id_ = open_state(at, g2, f2, r, at_ref);
+      if (end_id_ >= 0) end_ref_ = ref_of(r, at, static_cast<std::uint32_t>(end_id_));
       return;
     }
     m = *free;
-    const std::int64_t inner = store(at, g2, top.f);
+    const std::int64_t inner = store(at, g2, top.f, r, at_ref);
     if (inner < 0) return;
-    std::uint64_t* pay = nodes_.payload(static_cast<std::uint64_t>(inner));
-    pay[at] = closed_of(g2);
-    id = static_cast<std::uint32_t>(inner);
+    at_ref = ref_of(r, at, static_cast<std::uint32_t>(inner));
+    word_of(at_ref) = closed_of(g2);
     g = g2;
   }
 }
@@ -442,9 +601,9 @@ Result Search::finish_stopped(Result r) {
   const Entry* best = nullptr;
   for (const auto& en : heap_) {
     lb = std::min(lb, en.f);
-    if (g_of(en.set, exit_of(en)) == en.g && (!best || worse(*best, en))) best = &en;
+    if (g_of(ref_of(en)) == en.g && (!best || worse(*best, en))) best = &en;
   }
-  if (best && budget_.can_complete(static_cast<std::uint64_t>(n_))) improve_from(best->set, exit_of(*best));
+  if (best && budget_.can_complete(static_cast<std::uint64_t>(n_))) improve_from(ref_of(*best));
   r.steps = std::move(incumbent_);
   r.cost = ub_;
   r.lower_bound = std::min(lb, ub_);
@@ -453,6 +612,77 @@ Result Search::finish_stopped(Result r) {
   // no limit stopped the answer, and none is reported (docs/solvers.md).
   if (r.status == Status::optimal) r.stop_reason.clear();
   return r;
+}
+
+// ------------------------------------------------------------ canonical runs ---
+// docs/solvers.md "Canonical runs". A run is a sequence of loop removals at
+// the robot's exit with no travel between them; with static costs their
+// order changes neither the cost nor what is available after the run. k is
+// orderable at x when it has exactly one loop option at x that is not free.
+// When a run takes a non-free loop of object k, every orderable j with a
+// loop available then and j < k (every such j, if k is not orderable)
+// joins F: the run may no longer take j by a loop (free moves stay allowed).
+// A move with travel, or one that leaves the exit, ends the run (F = {}).
+void Search::init_canonical() {
+  canon_ = cfg_.canonical && cfg_.free_removal && p_.static_costs() && n_ > 0;
+  if (!canon_) return;
+  orderable_.assign(static_cast<std::size_t>(n_) * E_, 0);
+  for (int k = 0; k < n_; ++k) {
+    std::vector<int> count(E_, 0);
+    for (const auto& b : p_.bounds(k))
+      if (b.enter == b.leave && b.cost > bounds_.free_threshold(k)) ++count[b.enter];
+    for (int x = 0; x < E_; ++x) orderable_[static_cast<std::size_t>(k) * E_ + x] = count[x] == 1;
+  }
+  set_words_ = ObjectSet(n_).words();
+  fkey_ = ObjectSet((2 * set_words_ + 1) * 64);
+  fnodes_ = SetTable(fkey_.size(), 2);
+  cur_f_ = ObjectSet(n_);
+  next_f_ = ObjectSet(n_);
+}
+
+// loops_: the orderable objects with a loop move at e in moves_ (ascending).
+void Search::loops_at(int e) {
+  loops_.clear();
+  for (const auto& m : moves_)
+    if (m.enter == e && m.leave == e && orderable(m.object, e) && (loops_.empty() || loops_.back() != m.object))
+      loops_.push_back(m.object);
+}
+
+// next_f_ for the successor by m from the expanded state (cur_, e, cur_f_);
+// returns whether it is restricted (F not empty).
+bool Search::child_restriction(const Move& m, int e) {
+  if (m.enter != e || m.leave != e) return false;  // travel, or leaving e: a new run
+  next_f_ = cur_f_;
+  const bool ord = orderable(m.object, e);
+  bool any = cur_f_.count() > 0;
+  for (int j : loops_) {
+    if (ord && j >= m.object) break;
+    next_f_.add(j);
+    any = true;
+  }
+  return any;
+}
+
+void Search::make_fkey(const ObjectSet& s, const ObjectSet& f, int e) {
+  std::uint64_t* w = fkey_.data();
+  for (int i = 0; i < set_words_; ++i) {
+    w[i] = s.data()[i];
+    w[set_words_ + i] = f.data()[i];
+  }
+  w[2 * set_words_] = static_cast<std::uint64_t>(e);
+}
+
+// A restricted state (next_ or cur_ set, at e, cost g) is dominated by an
+// unrestricted state of the same set with g_x + travel*(x, e) <= g: any
+// completion of the restricted state can be run from it.
+bool Search::dominated_restricted(const ObjectSet& s, int e, double g) const {
+  const std::int64_t id = nodes_.find(s);
+  if (id < 0) return false;
+  for (int x = 0; x < E_; ++x) {
+    const double gx = g_of(static_cast<std::uint64_t>(id), x);
+    if (gx != kInf && gx + p_.travel(x, e) <= g) return true;
+  }
+  return false;
 }
 
 Result Search::run() {
@@ -526,6 +756,7 @@ class SubProblem final : public Problem {
     return out;
   }
   std::vector<std::vector<int>> interactions() const override { return {}; }  // unused here
+  bool static_costs() const override { return base_.static_costs(); }
   std::string object_name(int k) const override { return base_.object_name(objs_[k]); }
   std::string exit_name(int e) const override { return base_.exit_name(e); }
   int base_index(int k) const { return objs_[k]; }

@@ -49,7 +49,7 @@ TEST_CASE("astar under counted budgets returns a plan with a valid lower bound")
   const auto full = run(p, "astar");
   REQUIRE(full.status == crp::Status::optimal);
   CHECK(close(full.cost, ref.cost));
-  REQUIRE(full.expanded > 20);
+  REQUIRE(full.expanded > 10);
   for (std::uint64_t budget : std::vector<std::uint64_t>{0, 1, 5, full.expanded / 2}) {
     crp::Limits lim;
     lim.max_expansions = budget;
@@ -316,4 +316,99 @@ TEST_CASE("a forced chain of free removals is followed within one expansion") {
   CHECK(r.steps.back().object == 8);  // the plan is rebuilt through the chain's inner states
   CHECK(r.expanded == 2u);
   CHECK(run(p, "astar:clustering=0,bound=0,free_removal=0").expanded > 8u);
+}
+
+// Canonical runs (docs/solvers.md "Canonical runs"): with static costs, a
+// run of loop removals at one exit is searched in one order only. The rule
+// prunes moves and splits states by their restriction F, so it is checked
+// against dp where loops are common (same-exit options 80 %), with and
+// without the other rules and bounds. The search must also see the rule
+// fire: the expansions differ on part of the sample.
+TEST_CASE("canonical runs never lose the optimum (against dp)") {
+  int changed = 0;
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+    crp::RandomSpec s;
+    s.objects = 4 + static_cast<int>(seed % 8);  // 4..11
+    s.exits = 1 + static_cast<int>(seed % 3);
+    s.min_options = 1 + static_cast<int>((seed / 3) % 2);
+    s.max_options = 3;
+    s.same_exit_prob = 0.8;
+    s.req_prob = 0.1 + 0.1 * static_cast<double>(seed % 4);
+    s.allow_cycles = seed % 5 == 0;
+    s.seed = seed;
+    const auto in = crp::random_instance(s);
+    const crp::AbstractProblem p(in);
+    const auto ref = run(p, "dp");
+    for (const char* spec : {"astar:clustering=0", "astar:clustering=0,bound=0,dominance=0,balance=0",
+                             "astar:clustering=0,bound=1,balance=0", "astar:canonical=0,clustering=0"}) {
+      INFO("seed=" << seed << " " << spec);
+      const auto r = run(p, spec);
+      REQUIRE(r.status == ref.status);
+      if (ref.status != crp::Status::optimal) continue;
+      CHECK(close(r.cost, ref.cost));
+      CHECK(crp::plan_cost(p, r.steps) == r.cost);
+    }
+    const auto on = run(p, "astar:clustering=0,bound=0,balance=0");
+    const auto off = run(p, "astar:canonical=0,clustering=0,bound=0,balance=0");
+    if (on.expanded != off.expanded) ++changed;
+  }
+  CHECK(changed >= 15);
+}
+
+TEST_CASE("canonical runs need static costs, and prune on a reduced formula") {
+  // An oracle that does not promise static costs (a scene's does not) is
+  // searched exactly as without the rule, also where the rule changes the
+  // search of the same instance.
+  int compared = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    crp::RandomSpec s;
+    s.objects = 10;
+    s.exits = 2;
+    s.same_exit_prob = 0.8;
+    s.seed = seed;
+    const auto in = crp::random_instance(s);
+    const crp::AbstractProblem p(in);
+    const crp_test::WithRegions dynamic(p);
+    REQUIRE(p.static_costs());
+    REQUIRE_FALSE(dynamic.static_costs());
+    const auto b = run(dynamic, "astar:canonical=0,clustering=0,bound=0");
+    if (run(p, "astar:clustering=0,bound=0").expanded == b.expanded) continue;
+    ++compared;
+    const auto a = run(dynamic, "astar:clustering=0,bound=0");
+    CHECK(a.expanded == b.expanded);
+    CHECK(a.stored == b.stored);
+  }
+  CHECK(compared >= 3);
+  // The shipped two-exit reduced formula: the same optimum, fewer expansions.
+  const auto xor2 = crp::read_instance(std::string(CRP_SOURCE_DIR) + "/instances/data/reduced-xor2-2exits.json");
+  const crp::AbstractProblem px(xor2);
+  const auto on = run(px, "astar");
+  const auto off = run(px, "astar:canonical=0");
+  REQUIRE(on.status == crp::Status::optimal);
+  REQUIRE(off.status == crp::Status::optimal);
+  CHECK(on.cost == off.cost);
+  CHECK(on.expanded < off.expanded);
+}
+
+TEST_CASE("a canonical run's restriction ends when the robot leaves its exit") {
+  // Exits M, L, R. a: M->M 5, L->L 3 after c, R->R 0.5 (both loops at M
+  // and L are dear, so a is orderable at each); b: M->M 2, R->R 1; c: only
+  // L->L 0.5. The optimum takes b at M while a's loop at M is available (so
+  // the run at M may no longer take a), then c and a at L: 2 + 1.5 + 3 =
+  // 6.5. Were the restriction kept across the travel to L, a could not be
+  // taken there, and the search would keep the greedy plan (c first: 7.5).
+  Instance in = make(3, {"M", "L", "R"}, {{0, 1, 10}, {1, 0, 10}, {10, 10, 0}});
+  in.objects[0].options = {Option{0, 0, 5, {}}, Option{1, 1, 3, {2}}, Option{2, 2, 0.5, {}}};
+  in.objects[1].options = {Option{0, 0, 2, {}}, Option{2, 2, 1, {}}};
+  in.objects[2].options = {Option{1, 1, 0.5, {}}};
+  const crp::AbstractProblem p(in);
+  REQUIRE(run(p, "greedy").cost == 7.5);
+  for (const char* spec : {"astar", "astar:bound=0,balance=0,dominance=0"}) {
+    INFO(spec);
+    const auto r = run(p, spec);
+    REQUIRE(r.status == crp::Status::optimal);
+    CHECK(r.cost == 6.5);
+    CHECK(crp::plan_cost(p, r.steps) == 6.5);
+  }
+  CHECK(run(p, "dp").cost == 6.5);
 }

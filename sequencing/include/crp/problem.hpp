@@ -69,6 +69,11 @@ class Problem {
   // depend on whether the other is gone. Returns, for each object, the
   // objects it interacts with (symmetric closure is taken by the solvers).
   virtual std::vector<std::vector<int>> interactions() const = 0;
+  // True when a move costs the same in every state where it is available
+  // and bounds(k) lists exactly k's options (same order, enter, leave and
+  // cost as Move::option). astar's canonical runs (docs/solvers.md) reorder
+  // removals, which is cost-neutral only then. The default is false.
+  virtual bool static_costs() const { return false; }
   // For multi-exit methods (paper Section 5.4): per object, the exit whose
   // region holds it, or empty when the oracle knows no positions (abstract
   // instances). The scene oracle uses geodesic distances (docs/heuristics.md).
@@ -90,6 +95,7 @@ class AbstractProblem final : public Problem {
   const std::vector<OptionBound>& bounds(int object) const override;
   std::vector<RequirementBound> requirement_bounds(int object) const override;
   std::vector<std::vector<int>> interactions() const override;
+  bool static_costs() const override { return true; }
   std::string object_name(int k) const override;
   std::string exit_name(int e) const override;
   const Instance& instance() const { return *inst_; }
