@@ -91,6 +91,8 @@ class Search {
   bool dominated(std::uint64_t id, int e, double g) const;
   bool dominated_restricted(const ObjectSet& s, int e, double g) const;
   bool step_back(ObjectSet& s, int& at, double& g, bool closed_only, std::vector<Step>& rev) const;
+  void take_step(const Move& m, const ObjectSet& prev, int x, double gx, ObjectSet& s, int& at, double& g,
+                 std::vector<Step>& rev) const;
   bool step_to(StateRef parent, ObjectSet& s, int& at, double& g, std::vector<Step>& rev) const;
   std::vector<Step> path_to(StateRef r) const;
   std::uint64_t bytes() const {
@@ -168,7 +170,8 @@ class Search {
   ObjectSet fkey_, cur_f_, next_f_;  // a restricted key; F of the state expanded and of its successor
   std::vector<int> loops_;           // orderable objects with a loop at the expanded state's exit
   std::unordered_map<std::uint64_t, StateRef> main_parent_;
-  StateRef end_ref_ = 0;             // the last forced chain's end (valid while end_id_ >= 0)
+  StateRef end_ref_ = 0;   // the last forced chain's end (valid while end_id_ >= 0)
+  StateRef root_ref_ = 0;  // the root, or the end of its forced chain
 };
 
 // (S, e) with cost g is dominated by (S, x) with cost g_x when
@@ -190,6 +193,16 @@ bool Search::dominated(std::uint64_t id, int e, double g) const {
 // enter) + cost <= g, computed in the order relax() uses, so the state's own
 // parent always qualifies (its g can only have dropped since). On success
 // the step is appended to `rev` and (s, at, g) become the predecessor's.
+// The backward walk's step: move m from (prev, x) with cost gx; (s, at, g)
+// become the predecessor's.
+void Search::take_step(const Move& m, const ObjectSet& prev, int x, double gx, ObjectSet& s, int& at, double& g,
+                       std::vector<Step>& rev) const {
+  rev.push_back(Step{m.object, m.option, m.enter, m.leave, p_.travel(x, m.enter) + m.cost});
+  s = prev;
+  at = x;
+  g = gx;
+}
+
 bool Search::step_back(ObjectSet& s, int& at, double& g, bool closed_only, std::vector<Step>& rev) const {
   std::vector<Move> moves;
   for (int k = 0; k < n_; ++k) {
@@ -210,10 +223,7 @@ bool Search::step_back(ObjectSet& s, int& at, double& g, bool closed_only, std::
         const double gx = g_of_word(pay[x]);
         if (gx == kInf || (closed_only && !closed_word(pay[x]))) continue;
         if (gx + p_.travel(x, m.enter) + m.cost <= g) {
-          rev.push_back(Step{m.object, m.option, m.enter, m.leave, p_.travel(x, m.enter) + m.cost});
-          s = prev;
-          at = x;
-          g = gx;
+          take_step(m, prev, x, gx, s, at, g, rev);
           return true;
         }
       }
@@ -239,10 +249,7 @@ bool Search::step_to(StateRef parent, ObjectSet& s, int& at, double& g, std::vec
   p_.available(prev, moves);
   for (const auto& m : moves) {
     if (m.object != k || m.leave != at || gx + p_.travel(x, m.enter) + m.cost > g) continue;
-    rev.push_back(Step{m.object, m.option, m.enter, m.leave, p_.travel(x, m.enter) + m.cost});
-    s = prev;
-    at = x;
-    g = gx;
+    take_step(m, prev, x, gx, s, at, g, rev);
     return true;
   }
   return false;
@@ -330,6 +337,7 @@ void Search::open_root() {
   pay[start] = open_word(0.0);
   stored_ = 1;
   heap_.push_back(Entry{lb, 0.0, root, static_cast<std::uint32_t>(start) | flag});
+  root_ref_ = ref_of(false, start, root);
 }
 
 // Pops the next open state to expand into `top`, skipping stale and
@@ -443,12 +451,16 @@ void Search::expand(const Entry& top) {
   // sets had a non-zero part, they are no longer computed.
   if (check && bounds_.landmarks_possible() && frame_.landmark_frames * 100 < 4096)
     bounds_.drop_landmarks();
-  if (canon_) loops_at(e);
+  // canonical=1: the rule holds in the run that starts at the root (after
+  // its forced chain) for as long as its states are restricted; below any
+  // other state the search is unrestricted. canonical=2: in every run.
+  const bool rule_here = canon_ && (restricted(top) || self == root_ref_ || cfg_.canonical == 2);
+  if (rule_here) loops_at(e);
   for (const auto& m : moves_) {
     bool to_restricted = false;
     if (canon_) {
       if (m.enter == e && m.leave == e && orderable(m.object, e) && cur_f_.has(m.object)) continue;
-      to_restricted = child_restriction(m, e);
+      to_restricted = rule_here && child_restriction(m, e);
     }
     relax(top, m, depth, to_restricted);
   }
@@ -582,6 +594,7 @@ void Search::follow_chain(const Entry& top, Move m, int depth) {
       const double f2 = std::max(top.f, g2 + bounds_.evaluate(end_frame_, at));
       end_id_ = open_state(at, g2, f2, r, at_ref);
       if (end_id_ >= 0) end_ref_ = ref_of(r, at, static_cast<std::uint32_t>(end_id_));
+      if (end_id_ >= 0 && ref_of(top) == root_ref_) root_ref_ = end_ref_;  // the root's run starts here
       return;
     }
     m = *free;

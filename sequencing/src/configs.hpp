@@ -28,7 +28,7 @@ struct AstarConfig {
   bool dominance = true;
   bool clustering = true;    // paper Section 5.1
   bool balance = true;       // docs/solvers.md "Balance bound"
-  bool canonical = true;     // docs/solvers.md "Canonical runs"
+  int canonical = 1;         // docs/solvers.md "Canonical runs"
 };
 inline ParamTable<AstarConfig> astar_params() {
   using C = AstarConfig;
@@ -46,8 +46,8 @@ inline ParamTable<AstarConfig> astar_params() {
       param(&C::balance, "balance", 0, 1,
             "1: also the balance bound (options plus the travel their route's degrees need), "
             "evaluated when a state is expanded (2 <= |E| <= 5)"),
-      param(&C::canonical, "canonical", 0, 1,
-            "1: take each run of loop removals at one exit in one canonical order (static costs, "
+      param(&C::canonical, "canonical", 0, 2,
+            "1: take the loop removals of the run from the root in one canonical order, 2: of every run (static costs, "
             "with free_removal)"),
   };
 }

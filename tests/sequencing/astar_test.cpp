@@ -325,7 +325,7 @@ TEST_CASE("a forced chain of free removals is followed within one expansion") {
 // without the other rules and bounds. The search must also see the rule
 // fire: the expansions differ on part of the sample.
 TEST_CASE("canonical runs never lose the optimum (against dp)") {
-  int changed = 0;
+  int changed_root = 0, changed_every = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     crp::RandomSpec s;
     s.objects = 4 + static_cast<int>(seed % 8);  // 4..11
@@ -340,7 +340,8 @@ TEST_CASE("canonical runs never lose the optimum (against dp)") {
     const crp::AbstractProblem p(in);
     const auto ref = run(p, "dp");
     for (const char* spec : {"astar:clustering=0", "astar:clustering=0,bound=0,dominance=0,balance=0",
-                             "astar:clustering=0,bound=1,balance=0", "astar:canonical=0,clustering=0"}) {
+                             "astar:canonical=2,clustering=0", "astar:canonical=2,clustering=0,bound=0,dominance=0,balance=0",
+                             "astar:canonical=2,clustering=0,bound=1,balance=0", "astar:canonical=0,clustering=0"}) {
       INFO("seed=" << seed << " " << spec);
       const auto r = run(p, spec);
       REQUIRE(r.status == ref.status);
@@ -348,11 +349,12 @@ TEST_CASE("canonical runs never lose the optimum (against dp)") {
       CHECK(close(r.cost, ref.cost));
       CHECK(crp::plan_cost(p, r.steps) == r.cost);
     }
-    const auto on = run(p, "astar:clustering=0,bound=0,balance=0");
     const auto off = run(p, "astar:canonical=0,clustering=0,bound=0,balance=0");
-    if (on.expanded != off.expanded) ++changed;
+    if (run(p, "astar:clustering=0,bound=0,balance=0").expanded != off.expanded) ++changed_root;
+    if (run(p, "astar:canonical=2,clustering=0,bound=0,balance=0").expanded != off.expanded) ++changed_every;
   }
-  CHECK(changed >= 15);
+  CHECK(changed_root >= 5);
+  CHECK(changed_every >= 15);
 }
 
 TEST_CASE("canonical runs need static costs, and prune on a reduced formula") {
@@ -372,11 +374,13 @@ TEST_CASE("canonical runs need static costs, and prune on a reduced formula") {
     REQUIRE(p.static_costs());
     REQUIRE_FALSE(dynamic.static_costs());
     const auto b = run(dynamic, "astar:canonical=0,clustering=0,bound=0");
-    if (run(p, "astar:clustering=0,bound=0").expanded == b.expanded) continue;
+    if (run(p, "astar:canonical=2,clustering=0,bound=0").expanded == b.expanded) continue;
     ++compared;
-    const auto a = run(dynamic, "astar:clustering=0,bound=0");
-    CHECK(a.expanded == b.expanded);
-    CHECK(a.stored == b.stored);
+    for (const char* spec : {"astar:clustering=0,bound=0", "astar:canonical=2,clustering=0,bound=0"}) {
+      const auto a = run(dynamic, spec);
+      CHECK(a.expanded == b.expanded);
+      CHECK(a.stored == b.stored);
+    }
   }
   CHECK(compared >= 3);
   // The shipped two-exit reduced formula: the same optimum, fewer expansions.
@@ -403,7 +407,7 @@ TEST_CASE("a canonical run's restriction ends when the robot leaves its exit") {
   in.objects[2].options = {Option{1, 1, 0.5, {}}};
   const crp::AbstractProblem p(in);
   REQUIRE(run(p, "greedy").cost == 7.5);
-  for (const char* spec : {"astar", "astar:bound=0,balance=0,dominance=0"}) {
+  for (const char* spec : {"astar", "astar:bound=0,balance=0,dominance=0", "astar:canonical=2"}) {
     INFO(spec);
     const auto r = run(p, spec);
     REQUIRE(r.status == crp::Status::optimal);
