@@ -172,6 +172,11 @@ class Search {
   std::unordered_map<std::uint64_t, StateRef> main_parent_;
   StateRef end_ref_ = 0;   // the last forced chain's end (valid while end_id_ >= 0)
   StateRef root_ref_ = 0;  // the root, or the end of its forced chain
+  // canonical=2, or canonical=1 until restricted states turn out to have
+  // unrestricted twins (count_twin): the rule holds in every run.
+  bool every_run_ = false;
+  std::uint64_t restricted_stores_ = 0, twins_ = 0;
+  void count_twin(int e2);
 };
 
 // (S, e) with cost g is dominated by (S, x) with cost g_x when
@@ -451,10 +456,9 @@ void Search::expand(const Entry& top) {
   // sets had a non-zero part, they are no longer computed.
   if (check && bounds_.landmarks_possible() && frame_.landmark_frames * 100 < 4096)
     bounds_.drop_landmarks();
-  // canonical=1: the rule holds in the run that starts at the root (after
-  // its forced chain) for as long as its states are restricted; below any
-  // other state the search is unrestricted. canonical=2: in every run.
-  const bool rule_here = canon_ && (restricted(top) || self == root_ref_ || cfg_.canonical == 2);
+  // The rule holds at the root (after its forced chain) and at restricted
+  // states; at every other state too while every_run_ (see count_twin).
+  const bool rule_here = canon_ && (restricted(top) || self == root_ref_ || every_run_);
   if (rule_here) loops_at(e);
   for (const auto& m : moves_) {
     bool to_restricted = false;
@@ -544,6 +548,7 @@ std::int64_t Search::store(int e2, double g2, double f, bool to_restricted, Stat
 
 // The restricted twin of store(): (next_, e2, next_f_).
 std::int64_t Search::store_restricted(int e2, double g2, double f, StateRef parent) {
+  if (cfg_.canonical == 1 && every_run_) count_twin(e2);
   if (cfg_.dominance && dominated_restricted(next_, e2, g2)) return -1;
   make_fkey(next_, next_f_, e2);
   const std::int64_t found = fnodes_.find(fkey_);
@@ -639,6 +644,7 @@ Result Search::finish_stopped(Result r) {
 void Search::init_canonical() {
   canon_ = cfg_.canonical && cfg_.free_removal && p_.static_costs() && n_ > 0;
   if (!canon_) return;
+  every_run_ = true;
   orderable_.assign(static_cast<std::size_t>(n_) * E_, 0);
   for (int k = 0; k < n_; ++k) {
     std::vector<int> count(E_, 0);
@@ -651,6 +657,22 @@ void Search::init_canonical() {
   fnodes_ = SetTable(fkey_.size(), 2);
   cur_f_ = ObjectSet(n_);
   next_f_ = ObjectSet(n_);
+}
+
+// canonical=1: a restricted state whose set is also stored unrestricted at
+// the same exit splits one state in two, each searched. On the reduced
+// formulas that never happens (the runs at M are the only way to their
+// sets); on random instances with many exits it does, 3-35 % of the
+// restricted stores (docs/performance.md, "Canonical runs"), and the rule
+// in every run costs more than it saves. So once more than 2 % of the
+// restricted stores, checked every 256, have such a twin, the rule is kept
+// to the root's run from then on (any choice of where the rule holds is
+// sound: docs/solvers.md).
+void Search::count_twin(int e2) {
+  ++restricted_stores_;
+  const std::int64_t id = nodes_.find(next_);
+  if (id >= 0 && g_of(static_cast<std::uint64_t>(id), e2) < kInf) ++twins_;
+  if ((restricted_stores_ & 255) == 0 && twins_ * 50 > restricted_stores_) every_run_ = false;
 }
 
 // loops_: the orderable objects with a loop move at e in moves_ (ascending).

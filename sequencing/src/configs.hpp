@@ -47,8 +47,8 @@ inline ParamTable<AstarConfig> astar_params() {
             "1: also the balance bound (options plus the travel their route's degrees need), "
             "evaluated when a state is expanded (2 <= |E| <= 5)"),
       param(&C::canonical, "canonical", 0, 2,
-            "1: take the loop removals of the run from the root in one canonical order, 2: of every run (static costs, "
-            "with free_removal)"),
+            "take loop removals at one exit in one canonical order (static costs, with free_removal): 1 in every "
+            "run while that splits no state, then in the root's run; 2 in every run"),
   };
 }
 
