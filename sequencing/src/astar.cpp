@@ -172,7 +172,7 @@ class Search {
   std::unordered_map<std::uint64_t, StateRef> main_parent_;
   StateRef end_ref_ = 0;   // the last forced chain's end (valid while end_id_ >= 0)
   StateRef root_ref_ = 0;  // the root, or the end of its forced chain
-  // canonical=2, or canonical=1 until restricted states turn out to have
+  // canonical=2, or canonical=1 while restricted states have few
   // unrestricted twins (count_twin): the rule holds in every run.
   bool every_run_ = false;
   std::uint64_t restricted_stores_ = 0, twins_ = 0;
@@ -548,7 +548,7 @@ std::int64_t Search::store(int e2, double g2, double f, bool to_restricted, Stat
 
 // The restricted twin of store(): (next_, e2, next_f_).
 std::int64_t Search::store_restricted(int e2, double g2, double f, StateRef parent) {
-  if (cfg_.canonical == 1 && every_run_) count_twin(e2);
+  if (cfg_.canonical == 1) count_twin(e2);
   if (cfg_.dominance && dominated_restricted(next_, e2, g2)) return -1;
   make_fkey(next_, next_f_, e2);
   const std::int64_t found = fnodes_.find(fkey_);
@@ -644,7 +644,7 @@ Result Search::finish_stopped(Result r) {
 void Search::init_canonical() {
   canon_ = cfg_.canonical && cfg_.free_removal && p_.static_costs() && n_ > 0;
   if (!canon_) return;
-  every_run_ = true;
+  every_run_ = cfg_.canonical == 2;
   orderable_.assign(static_cast<std::size_t>(n_) * E_, 0);
   for (int k = 0; k < n_; ++k) {
     std::vector<int> count(E_, 0);
@@ -664,15 +664,15 @@ void Search::init_canonical() {
 // formulas that never happens (the runs at M are the only way to their
 // sets); on random instances with many exits it does, 3-35 % of the
 // restricted stores (docs/performance.md, "Canonical runs"), and the rule
-// in every run costs more than it saves. So once more than 2 % of the
-// restricted stores, checked every 256, have such a twin, the rule is kept
-// to the root's run from then on (any choice of where the rule holds is
-// sound: docs/solvers.md).
+// in every run costs more than it saves. So the rule starts in the root's
+// run only, and holds in every run while at most 2 % of the restricted
+// stores so far, checked every 256, have such a twin (any choice of where
+// the rule holds is sound: docs/solvers.md).
 void Search::count_twin(int e2) {
   ++restricted_stores_;
   const std::int64_t id = nodes_.find(next_);
   if (id >= 0 && g_of(static_cast<std::uint64_t>(id), e2) < kInf) ++twins_;
-  if ((restricted_stores_ & 255) == 0 && twins_ * 50 > restricted_stores_) every_run_ = false;
+  if ((restricted_stores_ & 255) == 0) every_run_ = twins_ * 50 <= restricted_stores_;
 }
 
 // loops_: the orderable objects with a loop move at e in moves_ (ascending).
