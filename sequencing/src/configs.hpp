@@ -47,8 +47,8 @@ inline ParamTable<AstarConfig> astar_params() {
             "1: also the balance bound (options plus the travel their route's degrees need), "
             "evaluated when a state is expanded (2 <= |E| <= 5)"),
       param(&C::canonical, "canonical", 0, 2,
-            "take loop removals at one exit in one canonical order (static costs, with free_removal): 1 in every "
-            "run while that splits no state, then in the root's run; 2 in every run"),
+            "take loop removals at one exit in one canonical order (static costs, with free_removal): 1 in the "
+            "root's run, and in every run while it splits almost no state; 2 in every run"),
   };
 }
 
