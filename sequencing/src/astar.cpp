@@ -89,7 +89,7 @@ class Search {
   void read_set(StateRef r, ObjectSet& s) const;
   void read_state(const Entry& en);
   bool dominated(std::uint64_t id, int e, double g) const;
-  bool dominated_restricted(const ObjectSet& s, int e, double g) const;
+  bool dominated_restricted(std::int64_t id, int e, double g) const;
   bool step_back(ObjectSet& s, int& at, double& g, bool closed_only, std::vector<Step>& rev) const;
   void take_step(const Move& m, const ObjectSet& prev, int x, double gx, ObjectSet& s, int& at, double& g,
                  std::vector<Step>& rev) const;
@@ -176,7 +176,7 @@ class Search {
   // unrestricted twins (count_twin): the rule holds in every run.
   bool every_run_ = false;
   std::uint64_t restricted_stores_ = 0, twins_ = 0;
-  void count_twin(int e2);
+  void count_twin(std::int64_t id, int e2);
 };
 
 // (S, e) with cost g is dominated by (S, x) with cost g_x when
@@ -360,7 +360,7 @@ bool Search::next_open(Entry& top) {
     if (closed_word(word) || g_of_word(word) != top.g) continue;  // stale
     const bool need_set = restricted(top) || balance_on_;
     if (need_set) read_state(top);
-    if (cfg_.dominance && (restricted(top) ? dominated_restricted(cur_, e, top.g) : dominated(top.set, e, top.g))) {
+    if (cfg_.dominance && (restricted(top) ? dominated_restricted(nodes_.find(cur_), e, top.g) : dominated(top.set, e, top.g))) {
       word = closed_of(top.g);
       continue;
     }
@@ -548,8 +548,9 @@ std::int64_t Search::store(int e2, double g2, double f, bool to_restricted, Stat
 
 // The restricted twin of store(): (next_, e2, next_f_).
 std::int64_t Search::store_restricted(int e2, double g2, double f, StateRef parent) {
-  if (cfg_.canonical == 1) count_twin(e2);
-  if (cfg_.dominance && dominated_restricted(next_, e2, g2)) return -1;
+  const std::int64_t twin = nodes_.find(next_);  // the set's unrestricted record, or -1
+  if (cfg_.canonical == 1) count_twin(twin, e2);
+  if (cfg_.dominance && dominated_restricted(twin, e2, g2)) return -1;
   make_fkey(next_, next_f_, e2);
   const std::int64_t found = fnodes_.find(fkey_);
   if (found >= 0 && g_of_word(fnodes_.payload(static_cast<std::uint64_t>(found))[0]) <= g2) return -1;
@@ -668,9 +669,8 @@ void Search::init_canonical() {
 // run only, and holds in every run while at most 2 % of the restricted
 // stores so far, checked every 256, have such a twin (any choice of where
 // the rule holds is sound: docs/solvers.md).
-void Search::count_twin(int e2) {
+void Search::count_twin(std::int64_t id, int e2) {
   ++restricted_stores_;
-  const std::int64_t id = nodes_.find(next_);
   if (id >= 0 && g_of(static_cast<std::uint64_t>(id), e2) < kInf) ++twins_;
   if ((restricted_stores_ & 255) == 0) every_run_ = twins_ * 50 <= restricted_stores_;
 }
@@ -707,11 +707,10 @@ void Search::make_fkey(const ObjectSet& s, const ObjectSet& f, int e) {
   w[2 * set_words_] = static_cast<std::uint64_t>(e);
 }
 
-// A restricted state (next_ or cur_ set, at e, cost g) is dominated by an
-// unrestricted state of the same set with g_x + travel*(x, e) <= g: any
+// A restricted state (at e, cost g) is dominated by an unrestricted state of
+// its set (record id, -1: none) with g_x + travel*(x, e) <= g: any
 // completion of the restricted state can be run from it.
-bool Search::dominated_restricted(const ObjectSet& s, int e, double g) const {
-  const std::int64_t id = nodes_.find(s);
+bool Search::dominated_restricted(std::int64_t id, int e, double g) const {
   if (id < 0) return false;
   for (int x = 0; x < E_; ++x) {
     const double gx = g_of(static_cast<std::uint64_t>(id), x);
