@@ -659,10 +659,12 @@ double polyline(const json& pts) {
 // A 1000 x 1000 room cut by a bar (y 495..505) from x = 61 to the right wall:
 // the only way up is the 61-wide corridor along the left wall, narrower than
 // 2 r' = 61.18 and 1 wider than 2 r = 60. Object 'b' lies below the bar,
-// 'a' above it; exit S on the bottom wall.
+// 'a' above it; exit S on the bottom wall. The hand plan's bases stand
+// beside the grasps, at 90 degrees to the grasp axis: the file says so.
 json wall_scene() {
   json j = room();
   j["name"] = "wall-corridor";
+  j["planner"] = {{"base_angles", {90}}};
   j["exits"] = {{{"name", "S"}, {"from", {10, 0}}, {"to", {210, 0}}}};
   j["obstacles"] = {square_obstacle(61, 495, 1000, 505)};
   j["objects"] = {rect("a", 220, 800, 145, 30, 0), rect("b", 600, 250, 145, 30, 0)};
@@ -931,4 +933,96 @@ TEST_CASE("scene_check: 1e309, deep nesting, too many exits and long names are u
   s = room();
   s["objects"] = {rect(huge, 500, 500, 40, 20, 0), rect(huge, 300, 300, 40, 20, 0)};
   unreadable(s.dump(), plan, "duplicate object name '" + huge.substr(0, 60) + "...");
+}
+
+// ------------------------------ base model (docs/scene.md, planner.base_model) ---
+
+namespace {
+
+// One object 'x' (145 x 30 at the room's centre) grasped across its width,
+// contact 0 on the top edge and contact 1 on the bottom one, so the grasp
+// axis a points down and the base at centre + reach * rot(a, turn) stands
+// below the object (turn in degrees). Both legs are straight from exit S.
+json base_plan(double turn_deg) {
+  const double t = turn_deg * std::numbers::pi / 180.0;
+  const P centre{500, 500}, a{0, -1};
+  const P base = centre + 48.0 * sc::gm::rotate(a, t);
+  json x{{"object", "x"}, {"option", 0}, {"enter", "S"}, {"leave", "S"}, {"base", {base.x, base.y}},
+         {"grasp", {{"contacts", {{500, 515}, {500, 485}}}, {"fingers", {finger_at(500, 515, 529), finger_at(500, 471, 485)}}}}};
+  x["path_in"] = {{500, 0}, x["base"]};
+  x["path_out"] = {x["base"], {500, 0}};
+  x["cost"] = polyline(x["path_in"]) + polyline(x["path_out"]);
+  json plan{{"format", "crp-plan"}, {"version", 1}, {"instance", "room"}, {"solver", "hand"}, {"status", "feasible"}};
+  plan["steps"] = {x};
+  plan["cost"] = x["cost"];
+  return plan;
+}
+
+json base_scene(const json& planner) {
+  json j = room();
+  j["objects"] = {rect("x", 500, 500, 145, 30, 0)};
+  if (!planner.is_null()) j["planner"] = planner;
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("scene_check enforces the file's base model: a base turned by 16 degrees is not in [0]", "[scene_check]") {
+  sc::Options o;
+  o.replan = false;
+  const json turned = base_plan(16), straight = base_plan(0);
+  // The turned base's disc is clear (clearance 31.1 from the object's bottom edge):
+  // only the direction is wrong.
+  const sc::SScene s0 = sc::read_scene_json(base_scene(nullptr));
+  const P b{turned["steps"][0]["base"][0].get<double>(), turned["steps"][0]["base"][1].get<double>()};
+  CHECK(sc::clearance(sc::make_world(s0, {false}), b) > 31);
+  auto verdict = [&](const json& planner, const json& plan) {
+    return sc::check(base_scene(planner).dump(), plan.dump(), o);
+  };
+  CHECK(verdict(nullptr, straight).verdict == sc::Verdict::valid);
+  const sc::Report bad = verdict(nullptr, turned);
+  INFO(bad.message);
+  REQUIRE(bad.readable);
+  CHECK(bad.verdict == sc::Verdict::invalid);
+  CHECK(bad.message.find("steps[0] (object 'x'): base (") == 0);
+  CHECK(bad.message.find("is at 16.0000 degrees from the grasp axis; planner.base_angles allows \u00b1[0] "
+                         "(planner.base_model \"discrete\")") != std::string::npos);
+  CHECK(verdict({{"base_angles", {0}}, {"base_model", "discrete"}}, turned).verdict == sc::Verdict::invalid);
+  CHECK(verdict({{"base_angles", {0, -16}}}, turned).verdict == sc::Verdict::invalid);  // the sign matters
+  // Listed, on this side or (as 16 - 180 = -164 from -a) on the other: valid.
+  CHECK(verdict({{"base_angles", {0, 16}}}, turned).verdict == sc::Verdict::valid);
+  CHECK(verdict({{"base_angles", {-164}}}, turned).verdict == sc::Verdict::valid);
+  const sc::Report cont = verdict({{"base_model", "continuous"}}, turned);
+  CHECK(cont.verdict == sc::Verdict::valid);
+  const json rj = json::parse(sc::report_json(cont));
+  CHECK(rj["base_model"] == "continuous");
+  CHECK_FALSE(rj.contains("base_angles"));
+  const json dj = json::parse(sc::report_json(verdict({{"base_angles", {0, 16}}}, turned)));
+  CHECK(dj["base_model"] == "discrete");
+  CHECK(dj["base_angles"] == json::array({0, 16}));
+  // Reach still holds in the continuous model.
+  json far = turned;
+  far["steps"][0]["base"][1] = far["steps"][0]["base"][1].get<double>() - 3;
+  far["steps"][0]["path_in"][1] = far["steps"][0]["base"];
+  far["steps"][0]["path_out"][0] = far["steps"][0]["base"];
+  far["steps"][0]["cost"] = polyline(far["steps"][0]["path_in"]) + polyline(far["steps"][0]["path_out"]);
+  far["cost"] = far["steps"][0]["cost"];
+  CHECK(verdict({{"base_model", "continuous"}}, far).message.find("gripper.reach") != std::string::npos);
+}
+
+TEST_CASE("scene_check: a bad planner.base_model or base_angles is unreadable, naming the path", "[scene_check]") {
+  sc::Options o;
+  o.replan = false;
+  auto message = [&](const json& planner) {
+    const sc::Report r = sc::check(base_scene(planner).dump(), base_plan(0).dump(), o);
+    CHECK_FALSE(r.readable);
+    return r.message;
+  };
+  const std::string model = "planner.base_model: must be \"discrete\" or \"continuous\"";
+  CHECK(message({{"base_model", "both"}}).find(model) != std::string::npos);
+  CHECK(message({{"base_model", 1}}).find(model) != std::string::npos);
+  CHECK(message({{"base_model", "continuous"}, {"base_angles", {0}}})
+            .find("planner.base_angles: not allowed with planner.base_model \"continuous\"") != std::string::npos);
+  CHECK(message({{"base_angles", json::array()}}).find("planner.base_angles: must be a non-empty array") != std::string::npos);
+  CHECK(message({{"base_angles", {0, 200}}}).find("planner.base_angles[1]: must be in [-180, 180]") != std::string::npos);
 }

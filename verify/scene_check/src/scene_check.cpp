@@ -187,14 +187,43 @@ void check_uncovered(const SScene& s, const std::vector<bool>& removed, const St
   }
 }
 
+std::string fixed4(double x) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(4) << x;
+  return o.str();
+}
+
+// The file's base model (docs/scene.md, "Fields", planner.base_model): in
+// "discrete" the base stands at centre + reach * rot(+-a, angle) for an
+// angle of planner.base_angles, a the unit grasp axis (contact 0 to contact
+// 1), within 1e-6 reach; a direction not listed is not in the model.
+// "continuous" allows every direction.
+void check_base_direction(const SScene& s, const StepInput& st, P centre) {
+  if (s.base_continuous) return;
+  const P a = (1.0 / dist(st.contacts[0], st.contacts[1])) * (st.contacts[1] - st.contacts[0]);
+  const double deg = std::numbers::pi / 180.0;
+  for (double ang : s.base_angles)
+    for (double side : {1.0, -1.0})
+      if (dist(st.base, centre + s.reach * rotate(side * a, ang * deg)) <= 1e-6 * s.reach) return;
+  const P d = st.base - centre;
+  double phi = std::atan2(cross(a, d), dot(a, d)) / deg;  // from +a, in (-180, 180]
+  const bool reversed = std::abs(phi) > 90;
+  if (reversed) phi = phi > 0 ? phi - 180 : phi + 180;  // from -a
+  std::string allowed;
+  for (double ang : s.base_angles) allowed += (allowed.empty() ? "" : ", ") + num(ang);
+  throw StepFail{"base " + fmt(st.base) + " is at " + fixed4(phi) + " degrees from the " + (reversed ? "reversed " : "") +
+                 "grasp axis; planner.base_angles allows \u00b1[" + allowed + "] (planner.base_model \"discrete\")"};
+}
+
 // Base-pose feasibility (docs/scene.md, pipeline step 4), with the true
-// disc radius r: at gripper.reach from the grasp centre, in the room, and
-// the disc there collision-free.
+// disc radius r: at gripper.reach from the grasp centre, in a direction of
+// the file's base model, in the room, and the disc there collision-free.
 void check_base(const SScene& s, const StepInput& st, const World& w, double r) {
   const P centre = 0.5 * (st.contacts[0] + st.contacts[1]);
   const double d = dist(st.base, centre);
   if (std::abs(d - s.reach) > 1e-6 * s.reach)
     throw StepFail{"base " + fmt(st.base) + " is at distance " + num(d) + " from the grasp centre, gripper.reach is " + num(s.reach)};
+  check_base_direction(s, st, centre);
   if (!in_room(w, st.base)) throw StepFail{"base " + fmt(st.base) + " is outside the workspace"};
   if (clearance(w, st.base) < r * (1 - kSlack))
     throw StepFail{"the robot disc (radius " + num(r) + ") at base " + fmt(st.base) + " collides (clearance " +
@@ -559,6 +588,8 @@ Report run(const std::string& scene_text, const std::string& plan_text, const Op
   rep.options = opt;
   rep.seed = opt.seed;
   const Inputs in = read_inputs(scene_text, plan_text, opt);
+  rep.base_model = in.scene.base_continuous ? "continuous" : "discrete";
+  if (!in.scene.base_continuous) rep.base_angles = in.scene.base_angles;
   if (read_plan_header(in.plan, in.scene, rep)) {
     Replay rp(in.scene, opt, rep);
     const json& steps = in.plan["steps"];
@@ -687,6 +718,8 @@ std::string report_json(const Report& r) {
   j["radius"] = r.radius;
   j["rrt_radius"] = r.rrt_radius;
   j["witness_radius"] = r.witness_radius;
+  j["base_model"] = r.base_model;
+  if (r.base_model == "discrete") j["base_angles"] = r.base_angles;
   j["claimed_total"] = r.claimed_total;
   j["replay_total"] = r.replay_total;
   j["rrt_total"] = r.rrt_total;

@@ -47,6 +47,11 @@ struct SScene {
   double speed = 1, grasp_s = 0, release_s = 0;
   int disc_sides = 16;
   double antipodal_tolerance_deg = 5.0;
+  // The robot base model (docs/scene.md, "Fields"; paper Section 3.2): "discrete"
+  // puts the base at gripper.reach along +-(grasp axis) turned by one of
+  // base_angles (degrees); "continuous" anywhere on the circle of radius reach.
+  bool base_continuous = false;
+  std::vector<double> base_angles{0.0};  // discrete only
   std::vector<SWall> walls;           // boundary minus exits
   double scale = 1;                   // workspace bounding-box diagonal
   // The disc radius the pipeline plans for: the disc, or the one circumscribing the footprint.

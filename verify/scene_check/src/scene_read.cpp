@@ -115,6 +115,27 @@ void read_room(const json& doc, SScene& s) {
   }
 }
 
+// planner.base_model and planner.base_angles (docs/scene.md, "Fields"):
+// "discrete" (the default) with base_angles (default [0], each in [-180,
+// 180] degrees), or "continuous", where base_angles must be absent.
+void read_base_model(const json& planner, SScene& s) {
+  if (auto f = planner.find("base_model"); f != planner.end()) {
+    const std::string m = f->is_string() ? f->get<std::string>() : "";
+    if (m != "discrete" && m != "continuous") bad("planner.base_model", "must be \"discrete\" or \"continuous\"");
+    s.base_continuous = m == "continuous";
+  }
+  auto f = planner.find("base_angles");
+  if (f == planner.end()) return;
+  if (s.base_continuous) bad("planner.base_angles", "not allowed with planner.base_model \"continuous\"");
+  if (!f->is_array() || f->empty()) bad("planner.base_angles", "must be a non-empty array of angles in degrees");
+  s.base_angles.clear();
+  for (std::size_t i = 0; i < f->size(); ++i) {
+    const double a = num((*f)[i], idx("planner.base_angles", i));
+    if (a < -180 || a > 180) bad(idx("planner.base_angles", i), "must be in [-180, 180] degrees");
+    s.base_angles.push_back(a);
+  }
+}
+
 // Robot (disc radius, optional rectangular footprint), gripper, planner
 // tolerances and the optional timing block.
 void read_robot(const json& doc, SScene& s) {
@@ -137,6 +158,7 @@ void read_robot(const json& doc, SScene& s) {
       s.disc_sides = static_cast<int>(f->get<long long>());
     }
     s.antipodal_tolerance_deg = opt_num(*it, "antipodal_tolerance", 5.0, "planner");
+    read_base_model(*it, s);
   }
   if (auto it = doc.find("timing"); it != doc.end()) {
     s.timing = true;

@@ -78,6 +78,8 @@ struct Report {
   double rrt_radius = 0;       // the disc RRT* plans for: r (1 - kRrtSlack)
   double witness_radius = 0;   // r' = r / cos(pi / disc_sides): a shorter RRT* path this clear disproves the claim
   double max_rel_diff = 0;     // largest (rrt - claimed) / claimed over steps
+  std::string base_model;      // the scene's planner.base_model: "discrete" or "continuous" ("" if not read)
+  std::vector<double> base_angles;  // discrete: planner.base_angles (degrees); empty for continuous
   std::uint32_t seed = 0;      // the OMPL seed used
   Options options;
   double time_s = 0;           // wall time of the whole check (reported, never asserted)
