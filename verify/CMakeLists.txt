@@ -18,6 +18,7 @@ target_link_libraries(crp_sat PUBLIC crp_common PRIVATE ${CRYPTOMINISAT5_LIBRARI
 
 add_library(crp_scene_check STATIC
   scene_check/src/scene_check.cpp
+  scene_check/src/scene_exact.cpp
   scene_check/src/scene_geom.cpp
   scene_check/src/scene_read.cpp
   scene_check/src/scene_rrt.cpp)

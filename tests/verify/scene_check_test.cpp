@@ -9,6 +9,7 @@
 // deep nesting, over 1024 exits) and quote long values by a short prefix.
 #include <crp/scene_check.hpp>
 
+#include "../../verify/scene_check/src/scene_exact.hpp"
 #include "../../verify/scene_check/src/scene_geom.hpp"
 #include "../../verify/scene_check/src/scene_model.hpp"
 #include "../../verify/scene_check/src/scene_rrt.hpp"
@@ -430,6 +431,15 @@ TEST_CASE("scene_check accepts the pipeline's plan and rejects each kind of corr
     std::string m = rejected(bad);
     CHECK(m.find("shorter path_in") != std::string::npos);
     CHECK(m.find("not a shortest path") != std::string::npos);
+    // The exact planner alone finds the witness (clear by r'); the replay alone cannot.
+    sc::Options ex = quick();
+    ex.replan = false;
+    const sc::Report byexact = sc::check(st, bad.dump(), ex);
+    CHECK(byexact.verdict == sc::Verdict::invalid);
+    CHECK(byexact.message.find("steps[0]") != std::string::npos);
+    CHECK(byexact.message.find("the exact planner found a shorter path_in") != std::string::npos);
+    ex.exact = false;
+    CHECK(sc::check(st, bad.dump(), ex).verdict == sc::Verdict::valid);
   }
 }
 
@@ -462,6 +472,12 @@ TEST_CASE("scene_check cross-check: RRT* within a few percent of the visibility 
       CHECK_FALSE(row.radius_reduced);  // the replay passed: both ends are clear by r
       CHECK(row.rel_diff >= -0.013);
       CHECK(row.rel_diff <= 0.02);  // measured worst here: 0.17%
+      // The exact planner's disc optimum is a lower bound on RRT*'s legs (RRT*
+      // plans r (1 - 1e-6): up to that much shorter) and on the claim.
+      REQUIRE(row.exact_in > 0);
+      CHECK(row.rrt_in >= row.exact_in * (1 - 1e-5));
+      CHECK(row.rrt_out >= row.exact_out * (1 - 1e-5));
+      CHECK(row.exact_in + row.exact_out <= row.replay_length * (1 + 1e-9));
       worst = std::max(worst, row.rel_diff);
       if (row.rrt_iterations > 0) ++legs_replanned;
     }
@@ -503,12 +519,14 @@ TEST_CASE("scene_check: a step whose RRT* excess is above --tolerance is unconfi
   sc::Options o;
   o.rrt_iterations = 300;  // a short budget: RRT* stays above the optimum
   o.tolerance = 1e-9;
+  o.exact = false;         // RRT* alone
   sc::Report rep = sc::check(scene.dump(), plan.dump(), o);
   INFO(sc::report_table(rep));
   CHECK_FALSE(rep.ok);
   CHECK(rep.verdict == sc::Verdict::unconfirmed);
   CHECK(rep.unconfirmed_steps > 0);
   CHECK(rep.message.find("raise --rrt-iterations") != std::string::npos);
+  for (const auto& row : rep.steps) CHECK(row.confirmed_by == (row.status == "ok" ? "rrt" : "none"));
   o.tolerance = 0.5;  // the same run passes with a loose tolerance
   CHECK(sc::check(scene.dump(), plan.dump(), o).ok);
 }
@@ -743,6 +761,7 @@ TEST_CASE("scene_check: an RRT* budget too small for a detour is unconfirmed (ex
   sc::Options o;
   o.rrt_iterations = 1;
   o.rrt_max_iterations = 1;
+  o.exact = false;  // RRT* alone (with the exact planner the leg is confirmed: next test)
   const sc::Report rep = sc::check(scene.dump(), plan.dump(), o);
   INFO(sc::report_table(rep));
   REQUIRE(rep.readable);
@@ -768,6 +787,94 @@ TEST_CASE("scene_check: an RRT* budget too small for a detour is unconfirmed (ex
   const sc::Report worse = sc::check(scene.dump(), bad.dump(), o);
   CHECK(worse.verdict == sc::Verdict::invalid);
   CHECK(worse.message.find("is not travel") != std::string::npos);
+}
+
+TEST_CASE("scene_check: the exact planner confirms the corridor leg RRT* cannot find with one iteration", "[scene_check]") {
+  const json scene = wall_scene();
+  const json plan = wall_plan();
+  sc::Options o;
+  o.rrt_iterations = 1;
+  o.rrt_max_iterations = 1;
+  const sc::Report rep = sc::check(scene.dump(), plan.dump(), o);
+  INFO(sc::report_table(rep));
+  REQUIRE(rep.readable);
+  CHECK(rep.verdict == sc::Verdict::valid);
+  REQUIRE(rep.steps.size() == 2);
+  CHECK(rep.steps[1].status == "ok");
+  CHECK(rep.steps[1].rrt_budget_exhausted);  // RRT* still found nothing
+  CHECK(rep.steps[1].confirmed_by == "exact");
+  CHECK(rep.steps[0].confirmed_by == "both");  // straight legs: both planners take the segment
+  // The claimed legs run at exactly r along the wall: the exact shortest path
+  // is at most the claim and within the tolerance of it.
+  const double in = polyline(plan["steps"][1]["path_in"]), out = polyline(plan["steps"][1]["path_out"]);
+  CHECK(rep.steps[1].exact_in <= in * (1 + 1e-9));
+  CHECK(rep.steps[1].exact_in >= in * 0.95);
+  CHECK(rep.steps[1].exact_out == Approx(rep.steps[1].exact_in).epsilon(1e-9));  // the same leg reversed
+  CHECK(rep.steps[1].exact_out <= out * (1 + 1e-9));
+  const json rj = json::parse(sc::report_json(rep));
+  CHECK(rj["steps"][1]["confirmed_by"] == "exact");
+  CHECK(rj["steps"][1]["exact_in"].get<double>() == rep.steps[1].exact_in);
+  CHECK(rj["options"]["exact"] == true);
+  o.exact = false;
+  const sc::Report off = sc::check(scene.dump(), plan.dump(), o);
+  CHECK(off.verdict == sc::Verdict::unconfirmed);
+  CHECK(off.steps[1].confirmed_by == "none");
+  CHECK(off.steps[1].exact_in == -1);
+  // The exact planner alone (no RRT*) confirms it too.
+  o.exact = true;
+  o.replan = false;
+  const sc::Report alone = sc::check(scene.dump(), plan.dump(), o);
+  CHECK(alone.verdict == sc::Verdict::valid);
+  CHECK(alone.steps[1].confirmed_by == "exact");
+}
+
+TEST_CASE("scene_check exact planner: the square obstacle's analytic length, and the corridor between 2 r and 2 r'",
+          "[scene_check]") {
+  // The same square as the RRT* test: tangent, arc, 200 along the side, arc, tangent.
+  json j = room();
+  j["obstacles"] = {square_obstacle(400, 400, 600, 600)};
+  const sc::SScene s = sc::read_scene_json(j);
+  const sc::World w = sc::make_world(s, {});
+  const double rho = 30, d = std::hypot(100, 300);
+  const double theta = std::atan2(300, -100) + std::asin(rho / d) - std::numbers::pi / 2;
+  const double analytic = 2 * (std::sqrt(d * d - rho * rho) + rho * theta) + 200;
+  const auto corners = sc::convex_corners(w);
+  CHECK(corners.size() == 6);  // the square's 4 and the walls' 2 tips at exit S; the room's corners are convex
+  sc::ExactLeg e = sc::exact_shortest(w, corners, {500, 100}, {500, 900}, rho, 1000, 100000, true);
+  REQUIRE(e.found);
+  CHECK(std::abs(e.length - analytic) <= 1e-9 * analytic);
+  CHECK_FALSE(e.exhausted);
+  INFO("expansions " << e.expansions << " validations " << e.validations);
+  // Its polyline (arcs circumscribed) is clear by the exact disc test and a hair longer.
+  const double pl = sc::polyline_length(e.path);
+  CHECK(pl >= analytic);
+  CHECK(pl <= analytic * (1 + 1e-6));
+  for (std::size_t i = 1; i < e.path.size(); ++i) CHECK(sc::disc_segment_ok(w, e.path[i - 1], e.path[i], rho));
+  // Below the analytic length nothing is found, and the bound says so.
+  sc::ExactLeg shorter = sc::exact_shortest(w, corners, {500, 100}, {500, 900}, rho, analytic * (1 - 1e-6), 100000);
+  CHECK_FALSE(shorter.found);
+  CHECK(shorter.lower_bound == analytic * (1 - 1e-6));
+  // A budget of 1 expansion: exhausted, and the bound is still a lower bound.
+  sc::ExactLeg tiny = sc::exact_shortest(w, corners, {500, 100}, {500, 900}, rho, 1000, 1);
+  CHECK(tiny.exhausted);
+  CHECK_FALSE(tiny.found);
+  CHECK(tiny.lower_bound <= analytic);
+  CHECK(tiny.lower_bound >= 800);
+
+  // The corridor of wall_scene: 61 wide, 2 r = 60 < 61 < 2 r' = 61.18.
+  const sc::SScene ws = sc::read_scene_json(wall_scene());
+  const sc::World ww = sc::make_world(ws, {true, true});
+  const auto wc = sc::convex_corners(ww);
+  const double r_prime = 30 / std::cos(std::numbers::pi / 16);
+  sc::ExactLeg through = sc::exact_shortest(ww, wc, {110, 0}, {107, 800}, 30, 1e5, 100000, true);
+  REQUIRE(through.found);
+  for (std::size_t i = 1; i < through.path.size(); ++i) CHECK(sc::disc_segment_ok(ww, through.path[i - 1], through.path[i], 30));
+  bool in_corridor = false;
+  for (P q : through.path) in_corridor = in_corridor || (q.y > 490 && q.y < 510 && q.x <= 31);
+  CHECK(in_corridor);
+  sc::ExactLeg blocked = sc::exact_shortest(ww, wc, {110, 0}, {107, 800}, r_prime, 1e5, 100000);
+  CHECK_FALSE(blocked.found);
+  CHECK_FALSE(blocked.exhausted);
 }
 
 TEST_CASE("scene_check growing budget: doubling from --rrt-iterations to the cap, fresh recorded seeds", "[scene_check]") {
@@ -841,7 +948,8 @@ TEST_CASE("scene_check: a plan claiming infeasible is unconfirmed; unknown claim
   CHECK(sc::check(scene, solved.dump(), sc::Options{}).verdict == sc::Verdict::invalid);
 }
 
-TEST_CASE("scene_check CLI: valid 0, unconfirmed 5 (budget too small, infeasible claim), invalid 1", "[scene_check]") {
+TEST_CASE("scene_check CLI: valid 0 (a tiny RRT* budget too, by the exact planner), unconfirmed 5 (infeasible claim), invalid 1",
+          "[scene_check]") {
   const std::string dir = std::string(CRP_TEST_TMP) + "/scene_check_cli5_" + std::to_string(::getpid());
   std::system(("mkdir -p '" + dir + "'").c_str());
   auto write = [&](const std::string& name, const json& j) {
@@ -857,11 +965,15 @@ TEST_CASE("scene_check CLI: valid 0, unconfirmed 5 (budget too small, infeasible
   const std::string out = dir + "/out.txt", rep = dir + "/report.json";
   CHECK(run_cli(s + " " + p, out) == crp::kExitOk);
   CHECK(slurp(out).find("\nvalid status=feasible") != std::string::npos);
-  CHECK(run_cli(s + " " + p + " --rrt-iterations 1 --rrt-max-iterations 1 --report " + rep, out) == crp::kExitUnconfirmed);
-  CHECK(slurp(out).find("\nunconfirmed: steps[1] (object 'a'): RRT*") != std::string::npos);
+  // RRT* with one iteration finds no way through the corridor; the exact
+  // planner confirms the leg (docs/replay-checker.md, "Verdicts").
+  CHECK(run_cli(s + " " + p + " --rrt-iterations 1 --rrt-max-iterations 1 --report " + rep, out) == crp::kExitOk);
+  CHECK(slurp(out).find("\nvalid status=feasible") != std::string::npos);
   const json r = json::parse(std::ifstream(rep));
-  CHECK(r["verdict"] == "unconfirmed");
+  CHECK(r["verdict"] == "valid");
   CHECK(r["options"]["rrt_max_iterations"] == 1);
+  CHECK(r["steps"][1]["confirmed_by"] == "exact");
+  CHECK(r["steps"][1]["rrt_budget_exhausted"] == true);
   CHECK(run_cli(s + " " + pi, out) == crp::kExitUnconfirmed);
   CHECK(slurp(out).find("unconfirmed: the plan claims infeasible") != std::string::npos);
   CHECK(run_cli(s + " " + pb + " --rrt-iterations 1 --rrt-max-iterations 1", out) == crp::kExitInvalid);
@@ -1025,4 +1137,37 @@ TEST_CASE("scene_check: a bad planner.base_model or base_angles is unreadable, n
             .find("planner.base_angles: not allowed with planner.base_model \"continuous\"") != std::string::npos);
   CHECK(message({{"base_angles", json::array()}}).find("planner.base_angles: must be a non-empty array") != std::string::npos);
   CHECK(message({{"base_angles", {0, 200}}}).find("planner.base_angles[1]: must be in [-180, 180]") != std::string::npos);
+}
+
+TEST_CASE("scene_check exact planner confirms the shipped gadget scenes' astar plans within a counted budget",
+          "[scene_check]") {
+  // The reduction's scenes (rooms millions of units wide, a hall a few
+  // thousand high, chicanes): the exact planner alone (no RRT*) confirms
+  // every step. Timings are in docs/replay-checker.md, never asserted.
+  for (const char* name : {"scene-gadget-xor2-2exits.json", "scene-gadget-unsat_units.json"}) {
+    std::ifstream in(std::string(CRP_SOURCE_DIR) + "/instances/data/" + name);
+    REQUIRE(in);
+    const json scene = json::parse(in);
+    const json plan = solve_scene(scene);
+    sc::Options o;
+    o.replan = false;
+    o.exact_max_expansions = 5000;  // each search; the measured maximum is 61
+    const sc::Report rep = sc::check(scene.dump(), plan.dump(), o);
+    INFO(name << "\n" << sc::report_table(rep));
+    REQUIRE(rep.readable);
+    CHECK(rep.verdict == sc::Verdict::valid);
+    REQUIRE(rep.steps.size() == scene["objects"].size());
+    int searched = 0;
+    for (const auto& row : rep.steps) {
+      CHECK(row.confirmed_by == "exact");
+      CHECK(row.exact_in > 0);
+      CHECK(row.exact_out > 0);
+      // The claim is the visibility optimum among grown 16-gons: no shorter
+      // than the disc's exact optimum, and above it by at most the 16-gon's rounding.
+      CHECK(row.exact_in + row.exact_out <= row.replay_length * (1 + 1e-9));
+      CHECK(row.exact_in + row.exact_out >= row.replay_length * (1 - 0.013));
+      searched += row.exact_expansions > 0;
+    }
+    CHECK(searched > 0);  // some legs are not straight lines
+  }
 }

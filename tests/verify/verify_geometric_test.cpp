@@ -159,6 +159,7 @@ TEST_CASE("geometric: two exits, RRT* finds no path round the bent wall (a findi
   co.replan = false;
   CHECK(crp::scene_check::check(sb.scene.dump(), plan, co).ok);
   co.replan = true;
+  co.exact = false;  // RRT* alone: the checker's exact planner confirms these legs (docs/replay-checker.md)
   co.rrt_iterations = 1500;
   co.rrt_max_iterations = 1500;  // one attempt: the doubling would not find them either (docs/reduction.md)
   const auto rep = crp::scene_check::check(sb.scene.dump(), plan, co);

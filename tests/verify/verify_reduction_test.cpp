@@ -211,6 +211,7 @@ crp::verify::GeoRun xor2_two_exits(unsigned rrt_iterations) {
   o.forward_max_models = 1;
   o.random_states = 2;
   o.replay.rrt_iterations = rrt_iterations;
+  o.replay.exact = false;  // RRT* alone: the checker's exact planner confirms these legs (docs/replay-checker.md)
   o.limits.max_expansions = 400'000;
   const auto f = crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n", "xor2");
   return crp::verify::run_geometric({{"xor2", f}}, {2}, o, false, "", nullptr);

@@ -1,13 +1,15 @@
 // The scene replay checker (docs/replay-checker.md; paper Section 3.2):
 // replays a crp-plan of a crp-scene from the two file texts in stages:
 // read (scene_read), per-step replay (order and travel, grasp, fingers,
-// base, claimed paths and costs, with its own geometry, scene_geom), RRT*
-// re-planning of both legs (scene_rrt), then the totals and the timing. Cost model (shared spec crp-abstract.md): a step
+// base, claimed paths and costs, with its own geometry, scene_geom), the
+// cross-checks of both legs (the exact planner, scene_exact; RRT*,
+// scene_rrt), then the totals and the timing. Cost model (shared spec crp-abstract.md): a step
 // costs travel*(robot exit, enter) + length(path_in) + length(path_out), the
 // plan costs the sum of its steps.
 #include <crp/scene_check.hpp>
 #include <crp/input.hpp>  // crp_common: regular files, size and nesting limits, short quotes
 
+#include "scene_exact.hpp"
 #include "scene_geom.hpp"
 #include "scene_model.hpp"
 #include "scene_rrt.hpp"
@@ -433,8 +435,10 @@ bool shorter_witness(const Replay& rp, const World& w, const LegResult& leg, dou
 
 // RRT*'s disc legs against the claim (docs/replay-checker.md, "Verdicts"):
 // a shorter leg with clearance r' is an exact witness (FAIL); otherwise a
-// difference beyond --tolerance, either way, is unconfirmed.
-void judge_rrt(Replay& rp, StepRow& row, const StepInput& st, const World& w, const LegResult& lin, const LegResult& lout) {
+// difference beyond --tolerance, either way, leaves the step unconfirmed by
+// RRT*: the reason is returned ("" when RRT* confirms the step).
+std::string judge_rrt(Replay& rp, StepRow& row, const StepInput& st, const World& w, const LegResult& lin,
+                      const LegResult& lout) {
   for (P q : lin.path) row.rrt_path_in.push_back({q.x, q.y});
   for (P q : lout.path) row.rrt_path_out.push_back({q.x, q.y});
   row.rrt_in = lin.length;
@@ -450,15 +454,16 @@ void judge_rrt(Replay& rp, StepRow& row, const StepInput& st, const World& w, co
       rp.fail(row, std::string("RRT* found a shorter ") + name + " (" + num(leg->length) + " < " + num(claimed) +
                        ") that keeps clearance r' " + num(rp.r_prime) +
                        " (inside the visibility planner's free space): the claimed path is not a shortest path");
-      return;
+      return "";
     }
   const std::string pct = num(100 * std::abs(row.rel_diff)) + "% > --tolerance " + num(100 * rp.opt.tolerance) + "%";
   if (row.rel_diff < -rp.opt.tolerance)
-    rp.unconfirm(row, "RRT* found a path shorter than the claim by " + pct + ", clear by r but not by r' " +
-                          num(rp.r_prime) + ": no proof either way");
-  else if (row.rel_diff > rp.opt.tolerance)
-    rp.unconfirm(row, "RRT* is longer than the claim by " + pct +
-                          ": the claimed path was replayed exactly, so RRT* did not converge (raise --rrt-iterations)");
+    return "RRT* found a path shorter than the claim by " + pct + ", clear by r but not by r' " + num(rp.r_prime) +
+           ": no proof either way";
+  if (row.rel_diff > rp.opt.tolerance)
+    return "RRT* is longer than the claim by " + pct +
+           ": the claimed path was replayed exactly, so RRT* did not converge (raise --rrt-iterations)";
+  return "";
 }
 
 // The rectangle in SE(2) (--footprint, docs/replay-checker.md): both legs
@@ -482,8 +487,9 @@ void replan_footprint(Replay& rp, StepRow& row, const StepInput& st, const World
 LegRun leg_run(const LegResult& l) { return LegRun{l.iterations, l.attempts, l.seeds, l.exhausted}; }
 
 // Both legs of a replayed step re-planned with OMPL RRT* (scene_rrt.cpp),
-// each with the growing budget (docs/replay-checker.md, "Budget").
-void replan_step(Replay& rp, StepRow& row, const StepInput& st, const World& w) {
+// each with the growing budget (docs/replay-checker.md, "Budget"). Returns
+// why RRT* does not confirm the step ("" when it does).
+std::string replan_step(Replay& rp, StepRow& row, const StepInput& st, const World& w) {
   const SScene& s = rp.s;
   const P a = s.exits[st.enter].mid(), b = s.exits[st.leave].mid();
   // RRT* uses r (1 - kRrtSlack): the replay has just shown every point of
@@ -506,14 +512,77 @@ void replan_step(Replay& rp, StepRow& row, const StepInput& st, const World& w) 
   row.rrt_leg_in = leg_run(lin);
   row.rrt_leg_out = leg_run(lout);
   row.rrt_budget_exhausted = lin.exhausted || lout.exhausted;
-  if (!lin.found || !lout.found) {
-    rp.unconfirm(row, "RRT* (disc radius " + num(row.rrt_radius) + ") found no " + (lin.found ? "path_out" : "path_in") +
-                          ": " + (lin.found ? lout.note : lin.note) +
-                          "; the claimed path was replayed exactly (raise --rrt-max-iterations)");
-  } else {
-    judge_rrt(rp, row, st, w, lin, lout);
-  }
+  std::string why;
+  if (!lin.found || !lout.found)
+    why = "RRT* (disc radius " + num(row.rrt_radius) + ") found no " + (lin.found ? "path_out" : "path_in") + ": " +
+          (lin.found ? lout.note : lin.note) + "; the claimed path was replayed exactly (raise --rrt-max-iterations)";
+  else
+    why = judge_rrt(rp, row, st, w, lin, lout);
   if (rp.opt.footprint && s.footprint && lin.found && lout.found) replan_footprint(rp, row, st, w, a, b);
+  return why;
+}
+
+// ------------------------------------------------ exact shortest path ---
+
+// The checker's exact planner on both legs (scene_exact.cpp,
+// docs/replay-checker.md "The exact planner"). With rho = r it gives a lower
+// bound L(r) on every path of the disc: the step is confirmed when the
+// claimed paths are at most (L_in + L_out) (1 + tolerance). Where a leg's
+// L(r) is below the claim, it plans again with r': a path shorter than the
+// claim that keeps clearance r' is an exact witness (FAIL), as for RRT*.
+// Returns why it does not confirm the step ("" when it does).
+std::string exact_step(Replay& rp, StepRow& row, const StepInput& st, const World& w) {
+  const SScene& s = rp.s;
+  const std::vector<Corner> corners = convex_corners(w);
+  const P ends[2][2] = {{s.exits[st.enter].mid(), st.base}, {st.base, s.exits[st.leave].mid()}};
+  const double claimed[2] = {polyline_length(st.in), polyline_length(st.out)};
+  const char* names[2] = {"path_in", "path_out"};
+  double lower = 0;
+  std::string exhausted;
+  for (int l = 0; l < 2; ++l) {
+    const ExactLeg e = exact_shortest(w, corners, ends[l][0], ends[l][1], rp.r, claimed[l] * (1 + kShorterRel),
+                                      rp.opt.exact_max_expansions);
+    (l == 0 ? row.exact_in : row.exact_out) = e.found ? e.length : -1;
+    row.exact_expansions += e.expansions;
+    lower += e.lower_bound;
+    if (e.exhausted && exhausted.empty())
+      exhausted = std::string(" (the ") + names[l] + " search used its whole budget of " +
+                  std::to_string(rp.opt.exact_max_expansions) + " expansions)";
+    if (!(e.lower_bound < claimed[l] - kShorterRel * std::max(1.0, claimed[l]))) continue;
+    const ExactLeg wit = exact_shortest(w, corners, ends[l][0], ends[l][1], rp.r_prime,
+                                        claimed[l] - kShorterRel * std::max(1.0, claimed[l]), rp.opt.exact_max_expansions,
+                                        true);
+    row.exact_expansions += wit.expansions;
+    LegResult leg;
+    leg.path = wit.path;
+    leg.length = polyline_length(wit.path);
+    if (wit.found && shorter_witness(rp, w, leg, claimed[l])) {
+      rp.fail(row, std::string("the exact planner found a shorter ") + names[l] + " (" + num(leg.length) + " < " +
+                       num(claimed[l]) + ") that keeps clearance r' " + num(rp.r_prime) +
+                       " (inside the visibility planner's free space): the claimed path is not a shortest path");
+      return "";
+    }
+  }
+  row.exact_lower = lower;
+  if (row.replay_length <= lower * (1 + rp.opt.tolerance)) return "";
+  return "the exact shortest paths' lower bound " + num(lower) + " is below the claim " + num(row.replay_length) +
+         " by more than --tolerance" + exhausted;
+}
+
+// The cross-checks of a replayed step (docs/replay-checker.md,
+// "Verdicts"): the exact planner and RRT*; the step is confirmed when
+// either confirms it, unconfirmed when neither does.
+void cross_check(Replay& rp, StepRow& row, const StepInput& st, const World& w) {
+  const bool ex = rp.opt.exact, rr = rp.opt.replan;
+  if (!ex && !rr) return;
+  std::string why_exact = "the exact planner is off", why_rrt = "RRT* is off";
+  if (ex) why_exact = exact_step(rp, row, st, w);
+  if (row.status == "FAIL") return;
+  if (rr) why_rrt = replan_step(rp, row, st, w);
+  if (row.status == "FAIL") return;
+  const bool by_exact = ex && why_exact.empty(), by_rrt = rr && why_rrt.empty();
+  row.confirmed_by = by_exact && by_rrt ? "both" : by_exact ? "exact" : by_rrt ? "rrt" : "none";
+  if (!by_exact && !by_rrt) rp.unconfirm(row, rr ? why_rrt + (ex ? "; " + why_exact : "") : why_exact);
 }
 
 // One step: read, replay, re-plan, advance. False when the step cannot be
@@ -544,7 +613,7 @@ bool replay_step(Replay& rp, const json& js, std::size_t i) {
   } catch (const StepFail& f) {
     rp.fail(row, f.msg);
   }
-  if (rp.opt.replan && row.status != "FAIL") replan_step(rp, row, st, w);
+  if (row.status != "FAIL") cross_check(rp, row, st, w);
   rp.rep.replay_total += row.travel + row.replay_length;
   rp.removed[st.k] = true;
   rp.cur = st.leave;
@@ -688,6 +757,13 @@ json row_json(const StepRow& s) {
     x["rrt_path_in"] = s.rrt_path_in;
     x["rrt_path_out"] = s.rrt_path_out;
   }
+  if (!s.confirmed_by.empty()) x["confirmed_by"] = s.confirmed_by;
+  if (s.exact_in >= 0 || s.exact_out >= 0 || s.exact_expansions > 0) {
+    x["exact_in"] = s.exact_in;
+    x["exact_out"] = s.exact_out;
+    x["exact_lower_bound"] = s.exact_lower;
+    x["exact_expansions"] = s.exact_expansions;
+  }
   if (s.rect_cost >= 0) {
     x["rect_cost"] = s.rect_cost;
     x["rect_rel_diff"] = s.rect_rel_diff;
@@ -714,7 +790,9 @@ std::string report_json(const Report& r) {
                   {"rrt_max_iterations", r.options.max_iterations()},
                   {"seed", r.options.seed},
                   {"footprint", r.options.footprint},
-                  {"replan", r.options.replan}};
+                  {"replan", r.options.replan},
+                  {"exact", r.options.exact},
+                  {"exact_max_expansions", r.options.exact_max_expansions}};
   j["radius"] = r.radius;
   j["rrt_radius"] = r.rrt_radius;
   j["witness_radius"] = r.witness_radius;

@@ -2,8 +2,9 @@
 // (docs/replay-checker.md; paper Section 3.2 cost model). It replays a crp-plan of a
 // crp-scene step by step from the file texts alone: object order, exit
 // travel, grasp feasibility, collision-free claimed paths (exact disc test),
-// claimed costs = polyline lengths; then it re-plans every leg with a second,
-// independent planner (OMPL RRT*) and reports the cost differences.
+// claimed costs = polyline lengths; then it re-plans every leg with two
+// planners of its own: an exact shortest path of the disc (scene_exact.cpp)
+// and OMPL RRT*, and reports the cost differences.
 // It shares no code with geometry/ or sequencing/ (no CGAL, no visibility
 // graph). Plain types only; OMPL stays inside verify/scene_check/src.
 #pragma once
@@ -15,9 +16,10 @@
 
 namespace crp::scene_check {
 
-// Exact geometry alone decides valid or invalid; where only the RRT*
-// cross-check disagrees (no path within the budget, or a cost outside
-// --tolerance without an exact witness), the verdict is unconfirmed
+// Exact geometry alone decides valid or invalid; a step is confirmed when
+// the exact planner or RRT* confirms its cost, and where neither does (a
+// search out of budget, or switched off; RRT* without a path or outside
+// --tolerance, without an exact witness) the verdict is unconfirmed
 // (docs/replay-checker.md, "Verdicts"; exit code kExitUnconfirmed).
 enum class Verdict { valid, invalid, unconfirmed };
 const char* verdict_name(Verdict v);  // "valid" | "invalid" | "unconfirmed"
@@ -28,7 +30,9 @@ struct Options {
   unsigned rrt_max_iterations = 0;  // budget cap of one attempt (doubling from rrt_iterations); 0: 32 x rrt_iterations
   std::uint32_t seed = 1;           // OMPL seed (>= 1), stored in the report
   bool footprint = false;           // also plan the rectangular robot.footprint in SE(2)
-  bool replan = true;               // false: replay and geometric checks only, no RRT*
+  bool replan = true;               // false: no RRT* (the replay and, with `exact`, the exact planner only)
+  bool exact = true;                // the checker's exact shortest-path planner confirms legs too (docs/replay-checker.md)
+  std::uint64_t exact_max_expansions = 1000000;  // counted budget of one exact search
   unsigned max_iterations() const { return rrt_max_iterations ? rrt_max_iterations : 32 * rrt_iterations; }
 };
 
@@ -57,6 +61,10 @@ struct StepRow {
   LegRun rrt_leg_in, rrt_leg_out;
   bool rrt_budget_exhausted = false;  // a leg found no path within the whole budget
   std::vector<std::array<double, 2>> rrt_path_in, rrt_path_out;  // the RRT* polylines (disc)
+  double exact_in = -1, exact_out = -1;  // exact shortest legs for the disc r; -1 when not run or not found
+  double exact_lower = 0;      // a lower bound on both legs of every disc path (= exact_in + exact_out when found)
+  std::uint64_t exact_expansions = 0;  // exact searches' expansions (both legs, r and r')
+  std::string confirmed_by;    // "exact", "rrt", "both", "none"; "" when neither cross-check ran or the step failed
   std::string status = "ok";   // ok (valid, confirmed) | unconfirmed (RRT* disagrees) | FAIL (invalid)
   std::string message;         // why (first problem found in this step)
 };
