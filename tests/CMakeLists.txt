@@ -61,7 +61,7 @@ crp_test(test_reduction reduction SOURCES reduction/reduce_test.cpp reduction/sc
 
 crp_test(test_verify verify SOURCES verify/check_test.cpp verify/differential_test.cpp verify/sat_test.cpp
   LIBS crp_check crp_sat crp_mpsat crp_sequencing)
-crp_test(test_verify_cli verify SOURCES verify/scene_check_test.cpp verify/verify_reduction_test.cpp
+crp_test(test_verify_cli verify SOURCES verify/scene_check_test.cpp verify/scene_mutation_test.cpp verify/verify_reduction_test.cpp
   verify/verify_geometric_test.cpp
   LIBS crp_scene_check crp_geometry crp_verify crp_check crp_mpsat crp_reduction nlohmann_json::nlohmann_json CLI)
 target_include_directories(test_verify_cli SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
