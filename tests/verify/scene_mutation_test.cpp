@@ -151,7 +151,9 @@ struct Ctx {
 };
 
 // The base turned about the grasp centre by an angle that is no direction
-// of planner.base_angles (discrete scenes), its disc kept clear if possible.
+// of planner.base_angles (discrete scenes), its disc kept clear if possible:
+// a large turn, or (one in three) a tiny one of 0.001-1 degree, which moves
+// the base by 1.7e-5 to 1.7e-2 reach, above the checker's 1e-6 reach.
 std::optional<Mutant> base_mutant(const Ctx& c) {
   if (c.s().base_continuous) return std::nullopt;
   Mutant m{c.sb.plan, "degrees from the"};
@@ -162,13 +164,15 @@ std::optional<Mutant> base_mutant(const Ctx& c) {
   const sc::World w = sc::make_world(c.s(), removed_before(c.s(), m.plan, i));
   const double deg = std::numbers::pi / 180.0, reach = c.s().reach;
   std::optional<P> chosen;
+  const bool tiny = uniform(c.g, 0, 1) < 1.0 / 3;
   for (int attempt = 0; attempt < 40; ++attempt) {
-    const double turn = uniform(c.g, 2.0, 178.0) * (uniform(c.g, 0, 1) < 0.5 ? -1 : 1);
+    const double size = tiny ? std::pow(10.0, uniform(c.g, -3, 0)) : uniform(c.g, 2.0, 178.0);
+    const double turn = size * (uniform(c.g, 0, 1) < 0.5 ? -1 : 1);
     const P b = centre + sc::gm::rotate(base - centre, turn * deg);
     bool listed = false;
     for (double ang : c.s().base_angles)
       for (double side : {1.0, -1.0})
-        listed = listed || sc::gm::dist(b, centre + reach * sc::gm::rotate(side * a, ang * deg)) <= 1e-4 * reach;
+        listed = listed || sc::gm::dist(b, centre + reach * sc::gm::rotate(side * a, ang * deg)) <= 1e-5 * reach;
     if (listed) continue;
     chosen = b;
     if (sc::disc_ok(w, b, c.r())) break;  // the disc is clear: only the direction is wrong
@@ -198,9 +202,24 @@ P obstacle_point(const Ctx& c, const std::vector<bool>& removed) {
   return p[pick(c.g, p.size())];
 }
 
+// A point just too close to an obstacle vertex: r (1 - d) from it along
+// the bisector of its edges, d in [1e-7, 1e-2] (the checker's slack is
+// 1e-9); inside the polygon, at clearance 0, when the vertex is reflex.
+std::optional<P> near_miss(const Ctx& c, const std::vector<bool>& removed) {
+  std::vector<const sc::gm::Poly*> polys;
+  for (std::size_t k = 0; k < c.s().objects.size(); ++k)
+    if (!removed[k]) polys.push_back(&c.s().objects[k].shape);
+  for (const auto& o : c.s().obstacles) polys.push_back(&o);
+  const sc::gm::Poly& p = *polys[pick(c.g, polys.size())];
+  const std::size_t n = p.size(), v = pick(c.g, n);
+  const P out = unit(p[v] - p[(v + n - 1) % n]) + unit(p[v] - p[(v + 1) % n]);
+  if (!(sc::gm::norm(out) > 1e-6)) return std::nullopt;
+  return p[v] + (c.r() * (1 - std::pow(10.0, uniform(c.g, -7, -2)))) * unit(out);
+}
+
 // One leg clips an obstacle or a wall: an interior vertex moved onto it (or
-// one inserted there), or the leg replaced by its straight segment where
-// that segment collides.
+// one inserted there), or just too close to it, or the leg replaced by its
+// straight segment where that segment collides.
 std::optional<Mutant> path_mutant(const Ctx& c) {
   Mutant m{c.sb.plan, ""};
   const std::size_t i = pick(c.g, m.plan["steps"].size());
@@ -213,7 +232,8 @@ std::optional<Mutant> path_mutant(const Ctx& c) {
   if (uniform(c.g, 0, 1) < 0.3 && !sc::disc_segment_ok(w, from, to, c.r())) {
     path = json::array({js(from), js(to)});
   } else {
-    const P x = obstacle_point(c, removed);
+    const std::optional<P> close = uniform(c.g, 0, 1) < 0.3 ? near_miss(c, removed) : std::nullopt;
+    const P x = close ? *close : obstacle_point(c, removed);
     if (path.size() > 2) path[1 + pick(c.g, path.size() - 2)] = js(x);
     else path = json::array({js(from), js(x), js(to)});
   }
