@@ -36,6 +36,7 @@ struct ReduceArgs {
   std::string decode_plan;
   std::string scene_out;       // --scene: the gadgets in geometry (crp-scene v1)
   double robot_radius = 30.0;  // --robot-radius: scales the scene's layout
+  std::string base_model = "continuous";  // --base-model: the scene's planner.base_model
   std::vector<double> window;  // --window x0,y0,x1,y1: a picture-sized part of the scene
   std::string window_out;
 };
@@ -134,6 +135,7 @@ int run_reduce(const ReduceArgs& a) {
     reduction::SceneParams sp;
     sp.exits = a.exits;
     sp.robot_radius = a.robot_radius;
+    sp.continuous_base = a.base_model == "continuous";
     sb = reduction::build_scene(r, sp);
     if (!a.window_out.empty()) {
       if (a.window.size() != 4) throw UsageError("--window needs x0,y0,x1,y1");
@@ -228,6 +230,10 @@ void add_reduce(CLI::App& root, int* exit_code) {
   c->add_option("--window", a->window, "with --scene and --window-out: x0,y0,x1,y1 of a part of the scene to draw")->delimiter(',');
   c->add_option("--window-out", a->window_out, "where --window writes that part (a crp-scene for crp render)");
   c->add_option("--robot-radius", a->robot_radius, "robot radius of the scene (default 30); the layout scales with it");
+  c->add_option("--base-model", a->base_model,
+                "with --scene: the robot's base model written into the scene, continuous (default: anywhere on the reach "
+                "circle) or discrete (base angles [0])")
+      ->check(CLI::IsMember({"continuous", "discrete"}));
   c->add_option("--svg", a->svg_out, "draw the gadget layout (after Fig. 6) as SVG");
   c->add_option("--png", a->png_out, "draw the gadget layout as PNG");
   c->add_option("--plan-for", a->plan_for, "assignment '1 -2 3 ...' or 'sat': write Lemma 1's plan for it (in the scene with --scene)");

@@ -52,8 +52,12 @@ bool finger_blockers(const Scene& s, int k, const Grasp& gr, double eps, std::ve
 
 // The base poses of grasp gi of object k: both sides of the grasp axis, each
 // base angle; a pose standing on k itself is dropped.
-void add_poses(const Scene& s, const CSpace& cs, VisGraph& vg, int k, int gi, const Grasp& gr,
+void add_circle_poses(const Scene& s, const CSpace& cs, const StaticReach& sr, VisGraph& vg, int k, int gi,
+                      const Grasp& gr, const std::vector<int>& fb, std::vector<BaseCand>& out);
+
+void add_poses(const Scene& s, const CSpace& cs, const StaticReach& sr, VisGraph& vg, int k, int gi, const Grasp& gr,
                const std::vector<int>& fb, std::vector<BaseCand>& out) {
+  if (s.planner.continuous_base) return add_circle_poses(s, cs, sr, vg, k, gi, gr, fb, out);
   const double deg = std::acos(-1.0) / 180.0;
   for (int side : {1, -1})
     for (double ang : s.planner.base_angles) {
@@ -177,7 +181,10 @@ std::vector<Run> drop_dominated(std::vector<Run> runs) {
   return kept;
 }
 
-std::vector<Run> runs_of(const Ctx& c, const PairSpan& sp, Point dir, std::vector<double> cuts) {
+// The runs of span sp between the cuts, by `status(u)` (a blocker set, or
+// none where the grasp cannot be used).
+template <class Status>
+std::vector<Run> runs_by(const Ctx& c, const PairSpan& sp, std::vector<double> cuts, Status status) {
   cuts.push_back(sp.u0);
   cuts.push_back(sp.u1);
   std::sort(cuts.begin(), cuts.end());
@@ -188,7 +195,7 @@ std::vector<Run> runs_of(const Ctx& c, const PairSpan& sp, Point dir, std::vecto
     const double x0 = cuts[i], x1 = cuts[i + 1];
     if (x1 - x0 <= weps) continue;
     const double mid = 0.5 * (x0 + x1);
-    auto st = status_at(c, sp, mid, dir, nullptr);
+    auto st = status(mid);
     if (!st) {
       open = false;
       continue;
@@ -203,6 +210,173 @@ std::vector<Run> runs_of(const Ctx& c, const PairSpan& sp, Point dir, std::vecto
     if (x1 - x0 > runs.back().widest) runs.back().widest = x1 - x0, runs.back().safe = mid;
   }
   return drop_dominated(std::move(runs));
+}
+
+std::vector<Run> runs_of(const Ctx& c, const PairSpan& sp, Point dir, std::vector<double> cuts) {
+  return runs_by(c, sp, std::move(cuts), [&](double u) { return status_at(c, sp, u, dir, nullptr); });
+}
+
+// ------------------------------------------------ continuous base model ---
+// docs/scene.md, "Base models": with planner.base_model "continuous" the base
+// may stand anywhere on the circle of radius `reach` around the grasp centre.
+// The circle is cut where it crosses the room's boundary or the boundary of a
+// grown polygon; between two cuts the set of grown polygons holding the base
+// is constant, so one candidate per arc decides, exactly over the circle,
+// whether the grasp can be used in a state. Costs are taken at a few points
+// of each arc (the middle of its widest piece, near both ends, the grasp
+// axis): upper bounds, as for grasp windows. Arcs outside the static free
+// space reachable from an exit are unreachable in every state (monotonicity)
+// and get no candidate.
+
+// Angles in (-pi, pi] where the circle (c, R) meets an edge of Q.
+void circle_cuts(Point c, double R, const Polygon& Q, std::vector<double>& out) {
+  const std::size_t n = Q.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point a = Q[i] - c, d = Q[(i + 1) % n] - Q[i];
+    const double A = dot(d, d), B = 2 * dot(a, d), C = dot(a, a) - R * R;
+    const double disc = B * B - 4 * A * C;
+    if (A <= 0 || disc < 0) continue;
+    const double sq = std::sqrt(disc);
+    for (double t : {(-B - sq) / (2 * A), (-B + sq) / (2 * A)})
+      if (t >= 0 && t <= 1) {
+        const Point p = a + t * d;
+        out.push_back(std::atan2(p.y, p.x));
+      }
+  }
+}
+
+// Does the circle (c, R) miss box b (b inside the disc, or outside it, by more than eps)?
+bool circle_misses(const pl::Box& b, Point c, double R, double eps) {
+  const double nx = std::max({b.x0 - c.x, 0.0, c.x - b.x1}), ny = std::max({b.y0 - c.y, 0.0, c.y - b.y1});
+  if (std::hypot(nx, ny) > R + eps) return true;
+  const double fx = std::max(std::fabs(b.x0 - c.x), std::fabs(b.x1 - c.x));
+  const double fy = std::max(std::fabs(b.y0 - c.y), std::fabs(b.y1 - c.y));
+  return std::hypot(fx, fy) < R - eps;
+}
+
+// The arcs (in angle) of the circle (c, R) on which the base disc is clear of
+// static geometry and of object k, one blocker set each; an arc that needs
+// strictly more than a neighbour it joins is dropped (drop_dominated).
+std::vector<Run> circle_arcs(const CSpace& cs, int k, Point c, double R) {
+  std::vector<double> cuts;
+  circle_cuts(c, R, cs.workspace, cuts);
+  for (const CObs& co : cs.cobs)
+    if (!circle_misses(co.box, c, R, cs.eps)) circle_cuts(c, R, co.poly, cuts);
+  std::sort(cuts.begin(), cuts.end());
+  const double pi = std::acos(-1.0);
+  if (cuts.empty()) cuts.push_back(-pi);
+  cuts.push_back(cuts.front() + 2 * pi);
+  const double weps = kWindowEps * cs.eps / R;
+  std::vector<Run> runs;
+  bool open = false;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double x0 = cuts[i], x1 = cuts[i + 1];
+    if (x1 - x0 <= weps) continue;
+    const double mid = 0.5 * (x0 + x1);
+    bool blocked = false;
+    std::vector<int> b = cs.point_blockers(c + R * Point{std::cos(mid), std::sin(mid)}, blocked);
+    if (blocked || std::binary_search(b.begin(), b.end(), k)) {
+      open = false;
+      continue;
+    }
+    if (open && runs.back().blockers == b) {
+      runs.back().u1 = x1;
+    } else {
+      if (open) runs.back().joins_next = true;
+      runs.push_back(Run{x0, x1, mid, 0.0, std::move(b)});
+      open = true;
+    }
+    if (x1 - x0 > runs.back().widest) runs.back().widest = x1 - x0, runs.back().safe = mid;
+  }
+  return drop_dominated(std::move(runs));
+}
+
+bool in_part(const std::vector<Polygon>& part, Point p) {
+  if (!pl::crossing_inside(part[0], p)) return false;
+  for (std::size_t h = 1; h < part.size(); ++h)
+    if (pl::crossing_inside(part[h], p)) return false;
+  return true;
+}
+
+}  // namespace
+
+StaticReach static_reach(const Scene& s, const CSpace& cs) {
+  StaticReach sr;
+  std::vector<cg::Pts> cover;
+  for (const CObs& co : cs.cobs)
+    if (co.owner < 0) cover.push_back(to_pts(co.poly));
+  bool ok = false;
+  const auto parts = cg::uncovered_parts(to_pts(s.workspace), cover, ok);
+  if (!ok) return sr;  // no pruning: every arc keeps its candidates (still exact)
+  // A part is reachable when it holds a point just inside an exit's opening.
+  std::vector<Point> entries;
+  for (const Exit& e : s.exits) {
+    const Point d = e.b - e.a, m = e.mid();
+    const Point nrm = (1.0 / norm(d)) * Point{-d.y, d.x};
+    const double h = std::max(1e3 * cs.eps, 1e-3 * cs.radius);
+    for (Point q : {m + h * nrm, m - h * nrm})
+      if (pl::strictly_inside(s.workspace, q, cs.eps)) entries.push_back(q);
+  }
+  for (const auto& part : parts) {
+    std::vector<Polygon> P;
+    for (const cg::Pts& ring : part) P.push_back(from_pts(ring));
+    bool reach = false;
+    for (Point q : entries) reach = reach || in_part(P, q);
+    if (!reach) continue;
+    sr.boxes.push_back(box_of(P[0]));
+    sr.parts.push_back(std::move(P));
+  }
+  sr.known = true;
+  return sr;
+}
+
+bool StaticReach::may_reach(Point p) const {
+  if (!known) return true;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (boxes[i].contains(p, 0.0) && in_part(parts[i], p)) return true;
+  return false;
+}
+
+namespace {
+
+// The base poses of grasp gi of object k in the continuous model: a few per
+// arc of its circle, each with its exact blocker set.
+void add_circle_poses(const Scene& s, const CSpace& cs, const StaticReach& sr, VisGraph& vg, int k, int gi,
+                      const Grasp& gr, const std::vector<int>& fb, std::vector<BaseCand>& out) {
+  const double R = s.gripper.reach;
+  const double pi = std::acos(-1.0);
+  auto add_dir = [&](Point dir) {
+    Node nd;
+    nd.kind = kBase;
+    nd.p = gr.centre + R * dir;
+    if (!sr.may_reach(nd.p)) return;
+    for (const BaseCand& bc : out)
+      if (bc.grasp == gi && dist(vg.nodes[bc.node].p, nd.p) <= 1e-9 * R) return;
+    const int id = vg.add_node(cs, nd);
+    if (id < 0) return;
+    if (std::binary_search(vg.nodes[id].blockers.begin(), vg.nodes[id].blockers.end(), k)) {
+      vg.nodes.pop_back();
+      return;
+    }
+    BaseCand bc{id, gi, fb};
+    merge_into(bc.blockers, vg.nodes[id].blockers);
+    out.push_back(std::move(bc));
+  };
+  auto at = [](double th) { return Point{std::cos(th), std::sin(th)}; };
+  for (const Run& a : circle_arcs(cs, k, gr.centre, R)) {
+    // the grasp axis first (both sides): the discrete model's [0] poses,
+    // bit for bit, whenever they lie on a clear arc
+    for (int side : {1, -1}) {
+      const Point dir = static_cast<double>(side) * gr.axis;
+      double th = std::atan2(dir.y, dir.x);
+      if (th < a.u0) th += 2 * pi;
+      if (th > a.u0 && th < a.u1) add_dir(dir);
+    }
+    const double inset = std::min(0.05 * (a.u1 - a.u0), 1e-4);
+    add_dir(at(a.safe));
+    add_dir(at(a.u0 + inset));
+    add_dir(at(a.u1 - inset));
+  }
 }
 
 // Does some candidate of k already stand inside run `rn` (same blocker set,
@@ -223,7 +397,42 @@ bool represented(const VisGraph& vg, const std::vector<BaseCand>& have, const Ru
 // Adds one candidate per run of every span and base direction of object k
 // that no existing candidate represents (after the uniform samples, so their
 // grasp and node indices stay as they were).
-void add_windows(const Scene& s, const CSpace& cs, VisGraph& vg, int k, Reach& r) {
+// The grasp at u on span sp: the objects its fingers and stacking wait for,
+// or none when static geometry or k itself makes it unusable.
+std::optional<std::vector<int>> finger_status(const Ctx& c, const PairSpan& sp, double u, Grasp* out) {
+  std::size_t partner = 0;
+  auto gr = grasp_at(c.s.objects[c.k].shape, c.s.gripper, sp.edge, u, c.s.planner.antipodal_tolerance, c.cs.eps, &partner);
+  if (!gr || partner != sp.partner) return std::nullopt;
+  std::vector<int> b = c.cover;
+  if (!finger_blockers(c.s, c.k, *gr, c.cs.eps, b)) return std::nullopt;
+  if (out) *out = *gr;
+  return b;
+}
+
+// Continuous base model: one more grasp per finger run of a span (its widest
+// stretch's middle) unless a sampled grasp of k already lies in the run, with
+// its circle's candidates (add_circle_poses).
+void add_circle_windows(const Ctx& c, const PairSpan& sp, const std::vector<double>& fcuts, const StaticReach& sr,
+                        VisGraph& vg, Reach& r) {
+  const Point a = c.s.objects[c.k].shape[sp.edge];
+  const std::size_t sampled = r.grasps[c.k].size();
+  for (const Run& rn : runs_by(c, sp, fcuts, [&](double u) { return finger_status(c, sp, u, nullptr); })) {
+    bool have = false;
+    for (std::size_t gi = 0; gi < sampled && !have; ++gi) {
+      const Point q = r.grasps[c.k][gi].contact[0] - a;
+      const double u = dot(q, sp.t);
+      have = std::fabs(cross(sp.t, q)) <= 1e-9 * (1.0 + norm(q)) && u > rn.u0 && u < rn.u1;
+    }
+    if (have) continue;
+    Grasp gr;
+    auto st = finger_status(c, sp, rn.safe, &gr);
+    if (!st || *st != rn.blockers) continue;
+    r.grasps[c.k].push_back(gr);
+    add_circle_poses(c.s, c.cs, sr, vg, c.k, static_cast<int>(r.grasps[c.k].size()) - 1, gr, *st, r.bases[c.k]);
+  }
+}
+
+void add_windows(const Scene& s, const CSpace& cs, const StaticReach& sr, VisGraph& vg, int k, Reach& r) {
   const Ctx c{s, cs, k, stacked_on(s, k, cs.eps)};
   const double deg = std::acos(-1.0) / 180.0;
   const Polygon& P = s.objects[k].shape;
@@ -232,6 +441,10 @@ void add_windows(const Scene& s, const CSpace& cs, VisGraph& vg, int k, Reach& r
     if (!ref) continue;
     std::vector<double> fcuts;
     finger_events(c, sp, *ref, fcuts);
+    if (s.planner.continuous_base) {
+      add_circle_windows(c, sp, fcuts, sr, vg, r);
+      continue;
+    }
     const Point vc = 0.5 * (sp.t + sp.v2);
     for (int side : {1, -1})
       for (double ang : s.planner.base_angles) {
@@ -262,6 +475,7 @@ void add_windows(const Scene& s, const CSpace& cs, VisGraph& vg, int k, Reach& r
 
 Reach build_bases(const Scene& s, const CSpace& cs, VisGraph& vg) {
   const int n = static_cast<int>(s.objects.size());
+  const StaticReach sr = s.planner.continuous_base ? static_reach(s, cs) : StaticReach{};
   Reach r;
   r.grasps.resize(n);
   r.bases.resize(n);
@@ -272,10 +486,10 @@ Reach build_bases(const Scene& s, const CSpace& cs, VisGraph& vg) {
     for (std::size_t gi = 0; gi < r.grasps[k].size(); ++gi) {
       std::vector<int> fb = cover;
       if (!finger_blockers(s, k, r.grasps[k][gi], cs.eps, fb)) continue;
-      add_poses(s, cs, vg, k, static_cast<int>(gi), r.grasps[k][gi], fb, r.bases[k]);
+      add_poses(s, cs, sr, vg, k, static_cast<int>(gi), r.grasps[k][gi], fb, r.bases[k]);
     }
   }
-  for (int k = 0; k < n; ++k) add_windows(s, cs, vg, k, r);
+  for (int k = 0; k < n; ++k) add_windows(s, cs, sr, vg, k, r);
   return r;
 }
 

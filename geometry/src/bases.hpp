@@ -22,6 +22,19 @@ struct Reach {
   std::vector<std::vector<BaseCand>> bases;  // per object, its usable base poses
 };
 
+// Continuous base model (docs/scene.md, "Base models"): the parts of the
+// static free space (the room minus the grown static obstacles) that hold a
+// point just inside an exit. A base outside them is unreachable in every
+// state. `known` is false when the parts could not be computed: then every
+// point may reach.
+struct StaticReach {
+  bool known = false;
+  std::vector<std::vector<Polygon>> parts;  // outer boundary, then holes
+  std::vector<pl::Box> boxes;               // of each part's outer boundary
+  bool may_reach(Point p) const;
+};
+StaticReach static_reach(const Scene& s, const CSpace& cs);
+
 // Stage 3 of the oracle's build (after the exits and obstacle vertices, before
 // the edges): adds every base pose to `vg` as a kBase node.
 Reach build_bases(const Scene& s, const CSpace& cs, VisGraph& vg);

@@ -8,10 +8,12 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Polygon_set_2.h>
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/minkowski_sum_2.h>
 
 #include <cmath>
+#include <exception>
 #include <numbers>
 #include <vector>
 
@@ -87,6 +89,48 @@ Pts grow_segment(Pt a, Pt b, double r, int sides) {
   Pts out;
   for (const auto& h : hull) out.push_back({h.x(), h.y()});
   return drop_collinear(out);
+}
+
+// The static free space of the continuous base model (docs/scene.md, "Base
+// models"): the room minus every grown static obstacle, as CGAL's exact
+// polygon set.
+std::vector<std::vector<Pts>> uncovered_parts(const Pts& room, const std::vector<Pts>& cover, bool& ok) {
+  ok = true;
+  std::vector<std::vector<Pts>> out;
+  auto poly = [](const Pts& p) {
+    CGAL::Polygon_2<KE> P;
+    for (const auto& q : p) P.push_back(KE::Point_2(q[0], q[1]));
+    if (P.is_clockwise_oriented()) P.reverse_orientation();
+    return P;
+  };
+  auto pts = [](const CGAL::Polygon_2<KE>& P) {
+    Pts r;
+    for (auto it = P.vertices_begin(); it != P.vertices_end(); ++it)
+      r.push_back({CGAL::to_double(it->x()), CGAL::to_double(it->y())});
+    return r;
+  };
+  try {
+    for (const Pts& c : cover)
+      if (!is_simple(c)) throw std::invalid_argument("not simple");
+    if (!is_simple(room)) throw std::invalid_argument("not simple");
+    std::vector<CGAL::Polygon_2<KE>> cov;
+    for (const Pts& c : cover) cov.push_back(poly(c));
+    CGAL::Polygon_set_2<KE> covered;
+    covered.join(cov.begin(), cov.end());
+    CGAL::Polygon_set_2<KE> free_set(poly(room));
+    free_set.difference(covered);
+    std::vector<CGAL::Polygon_with_holes_2<KE>> parts;
+    free_set.polygons_with_holes(std::back_inserter(parts));
+    for (const auto& ph : parts) {
+      std::vector<Pts> part{pts(ph.outer_boundary())};
+      for (auto h = ph.holes_begin(); h != ph.holes_end(); ++h) part.push_back(pts(*h));
+      out.push_back(std::move(part));
+    }
+  } catch (const std::exception&) {
+    ok = false;
+    out.clear();
+  }
+  return out;
 }
 
 }  // namespace crp::geo::cg

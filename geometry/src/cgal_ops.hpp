@@ -26,4 +26,10 @@ Pts grow(const Pts& p, double r, int sides, double normal_angle);
 // The same for a segment a-b (a wall piece of the workspace boundary).
 Pts grow_segment(Pt a, Pt b, double r, int sides);
 
+// The parts of the simple polygon `room` that no polygon of `cover` (each
+// simple) covers, each as its outer boundary followed by its holes (CCW
+// outer, CW holes), rounded to double. Empty with `ok` false when CGAL
+// rejects an input (a polygon that rounding made non-simple).
+std::vector<std::vector<Pts>> uncovered_parts(const Pts& room, const std::vector<Pts>& cover, bool& ok);
+
 }  // namespace crp::geo::cg

@@ -228,7 +228,14 @@ void read_planner(const Reader& rd, const json& doc, Scene& s) {
   auto it = doc.find("planner");
   if (it == doc.end()) return;
   rd.object(*it, "planner");
-  rd.only(*it, "planner", {"disc_sides", "grasp_positions", "base_angles", "antipodal_tolerance"});
+  rd.only(*it, "planner", {"disc_sides", "grasp_positions", "base_model", "base_angles", "antipodal_tolerance"});
+  if (auto f = it->find("base_model"); f != it->end()) {
+    if (!f->is_string() || (*f != "discrete" && *f != "continuous"))
+      rd.fail("planner.base_model", "must be \"discrete\" or \"continuous\"");
+    s.planner.continuous_base = *f == "continuous";
+  }
+  if (s.planner.continuous_base && it->contains("base_angles"))
+    rd.fail("planner.base_angles", "not allowed with planner.base_model \"continuous\"");
   if (auto f = it->find("disc_sides"); f != it->end()) s.planner.disc_sides = rd.integer(*f, "planner.disc_sides", 4, 256);
   if (auto f = it->find("grasp_positions"); f != it->end())
     s.planner.grasp_positions = rd.integer(*f, "planner.grasp_positions", 1, 50);
@@ -493,10 +500,12 @@ json scene_to_json(const Scene& s) {
     objs.push_back(x);
   }
   j["objects"] = objs;
+  // The whole robot model is written (docs/scene.md, "Base models").
   j["planner"] = json{{"disc_sides", s.planner.disc_sides},
                       {"grasp_positions", s.planner.grasp_positions},
-                      {"base_angles", s.planner.base_angles},
+                      {"base_model", s.planner.continuous_base ? "continuous" : "discrete"},
                       {"antipodal_tolerance", s.planner.antipodal_tolerance}};
+  if (!s.planner.continuous_base) j["planner"]["base_angles"] = s.planner.base_angles;
   if (s.timing.given)
     j["timing"] = json{{"speed", s.timing.speed}, {"grasp_s", s.timing.grasp_s}, {"release_s", s.timing.release_s}};
   if (!s.meta.empty()) j["meta"] = s.meta;

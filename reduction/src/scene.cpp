@@ -133,6 +133,14 @@ constexpr double DOOR = 120;  // width of the cap's doors
 constexpr double WALL = 40;   // static wall between the hall and the block
 constexpr double LCOL = 240;  // width of the L / R columns outside the cap
 constexpr double BASE_MARGIN = 10;
+// The robot model the layout is built for and the scene states (units of
+// the default robot; SceneParams scales them): docs/reduction.md, "The robot
+// model". Every length below that depends on the robot derives from these.
+constexpr double ROBOT_R = 30;      // disc radius
+constexpr int DISC_SIDES = 16;      // the planner's polygon circumscribing the disc
+constexpr double OPENING = 40;      // gripper max_opening: a tab (18) fits, a body (>= 46) does not
+constexpr double FINGER_W = 26, FINGER_D = 14;
+constexpr double REACH_CLEAR = 40;  // beyond reach + grown radius: no base on any tab's circle gets closer
 constexpr int CHICANES = 2;          // per side
 constexpr double CHICANE_GAP = 160;  // passage over / under a chicane wall
 constexpr double HALL_MIN = 1600;    // lowest hall
@@ -143,7 +151,7 @@ struct Shape {
 
 class Layout {
  public:
-  Layout(const Reduced& r, int exits, double w1) : r_(r), E_(exits), w1_(w1) {}
+  Layout(const Reduced& r, int exits, double w1, bool continuous) : r_(r), E_(exits), w1_(w1), continuous_(continuous) {}
   json build(double scale, SceneBuild& out);
 
  private:
@@ -151,7 +159,13 @@ class Layout {
   int E_;
   double w1_;
   double W_ = 0;
-  double rho_ = 0;      // the planner's grown robot radius (16-gon)
+  double rho_ = 0;      // the planner's grown robot radius (DISC_SIDES-gon)
+  bool continuous_ = true;  // base model written into the scene (docs/scene.md, "Base models")
+  // Distance beyond a nominal position at which a tab is rooted so that every
+  // base pose on its reach circle stays at or beyond the nominal position
+  // (the reading's distances are then lower bounds for every base pose).
+  double shift_ = 0;
+  double far_u() const { return w1_ + shift_; }
   double Hh_ = 0, Y0_ = 0, R_ = 0, F_ = 0, yo_ = 0, Ytop_ = 0, ud_ = 0, xW_ = 0, yL_ = 0;
   double local_trip_ = 0;  // three exits: the largest local round trip from M (widen_side_columns)
   int rows_ = 1;
@@ -168,8 +182,7 @@ class Layout {
   };
   // Two exits (Corollary 1): the right half turned 180 degrees about the
   // block's top centre, purples and cap bent round the middle.
-  double yp_ = 0, xW2_ = 0, xR2_ = 0, Xw0_ = 0, Xcb_ = 0, island_x_ = 0;
-  std::pair<double, double> island_y_{0, 0};
+  double yp_ = 0, xW2_ = 0, xR2_ = 0, Xw0_ = 0, Xcb_ = 0;
   void fold(int n, const std::vector<int>& prow_of);
   void fold_walls();
   // Two exits: an upper bound on a local half trip from M (from M's column
@@ -179,7 +192,7 @@ class Layout {
   // A tab of a local move: near the middle, not a w1 handle, not the cap's outer one.
   bool local_tab(const Tab& t) const {
     const double u = std::fabs((t.x0 + t.x1) / 2);
-    return !t.outer && u < W_ / 2 && std::fabs(u - w1_) >= 2 * QC;
+    return !t.outer && u < W_ / 2 && std::fabs(u - far_u()) >= 2 * QC;
   }
   std::vector<Tab> tabs_;
 
@@ -214,7 +227,7 @@ class Layout {
   }
   // Cell of N-zone column j (u from XC + QC j) or CL-zone column j (u from W + QC j).
   double nu(int j) const { return XC + QC * j; }
-  double cu(int j) const { return W_ + QC * j; }
+  double cu(int j) const { return W_ + shift_ + QC * j; }
   void add(int k, Rect rc) { shapes_[k].rects.push_back(rc); }
   void row_cells(int k, int s, int row, double u0, double u1) { add(k, R(s, u0, u1, yrow(row), yrow(row) + QR)); }
   // Tab of object k in `row`, rooted at distance u_root, pointing outward
@@ -278,7 +291,11 @@ void Layout::fold(int n, const std::vector<int>& prow_of) {
   cap.push_back({xl, 2 * yp_ - Y0_ - CAPT, -ud_, 2 * yp_});
   cap.push_back({-XC, Y0_ + CAPT, XC, yrow(1)});  // riser of the inner handle
   cap.push_back({-XC - TAB_L, yc(0) - TAB_T / 2, -XC, yc(0) + TAB_T / 2});  // the inner handle
-  cap.push_back({-XC - TAB_L - 40, yp_ - 27, Xcb_ + CAPT, yp_ + 27});  // spine
+  // The spine runs left along the outer hall far enough that the outer
+  // handle's whole reach circle lies in the outer hall (S's side): no base
+  // pose on it stands in M's column.
+  const double xs0 = -(R_ + rho_ + 400);
+  cap.push_back({xs0, yp_ - 27, Xcb_ + CAPT, yp_ + 27});  // spine
   shapes_[r.cap].rects = cap;
   // tabs: keep the inner one (row 0, left); turn the right side's; replace the outer one.
   std::vector<Tab> tabs;
@@ -292,14 +309,10 @@ void Layout::fold(int n, const std::vector<int>& prow_of) {
     tabs.push_back(t);
   }
   {
-    const double tx0 = -XC - TAB_L, tx1 = tx0 + TAB_T, ty0 = yp_ + 27, ty1 = ty0 + TAB_L;
+    const double tx0 = xs0, tx1 = tx0 + TAB_T, ty0 = yp_ + 27, ty1 = ty0 + TAB_L;
     shapes_[r.cap].rects.push_back({tx0, ty0, tx1, ty1});
     Tab t{r.cap, tx0, tx1, (ty0 + ty1) / 2, false, true, true, ty0, ty1};
     tabs.push_back(t);
-    // The other base pose of the outer handle (reach to the right) must not
-    // stand in M's column: a static block there.
-    island_x_ = (tx0 + tx1) / 2 + R_;
-    island_y_ = {ty0 - 150, ty1 + 150};
   }
   tabs_ = tabs;
   fold_walls();
@@ -318,7 +331,6 @@ void Layout::fold_walls() {
     if (q.x0 < 0 && q.x1 > 0 && k + 1 < obstacles_.size()) throw std::logic_error("scene fold: an obstacle crosses the middle");
     obs.push_back(mirror_rect(q));
   }
-  if (island_x_ > Xw0_ + WALL) obs.push_back({island_x_ - 150, island_y_.first, island_x_ + 150, island_y_.second});
   obstacles_ = obs;
   poly_obstacles_.push_back(outline({{-ud_ + 1, Hh_, Xw0_ + WALL, Y0_ - 1},
                                      {-ud_ + 1, 2 * yp_ - Y0_ + 1, Xw0_ + WALL, 2 * yp_ - Hh_},
@@ -375,6 +387,7 @@ void Layout::dimensions() {
   Hh_ = std::max(HALL_MIN, QR * (rows_ - 1) + 2 * (rho_ + BASE_MARGIN) + 40);
   Y0_ = Hh_ + WALL;
   R_ = yc(0) - (rho_ + BASE_MARGIN + 20);
+  shift_ = R_ + rho_ + REACH_CLEAR;
   const double y_max = yc(rows_ - 1);
   F_ = y_max + R_ + 2 * rho_ + 60;       // filler top: no block tab reaches above it
   yo_ = F_ + 80;                          // the cap's outer tab
@@ -384,7 +397,9 @@ void Layout::dimensions() {
   // Horizontal sizes.
   int maxh = 1;
   for (int j = 0; j < m; ++j) maxh = std::max(maxh, emb_.height[j]);
-  ud_ = W_ + QC * (3 * maxh + 2) + 200;  // inner face of a door
+  // Inner face of a door: beyond every clause tab's reach circle, so that no
+  // base pose in a side column reaches a tab while the cap stands.
+  ud_ = cu(3 * maxh + 2) + 200 + shift_;
   xW_ = -(ud_ + DOOR + LCOL);            // workspace's left edge
 }
 
@@ -425,8 +440,8 @@ void Layout::variable_gadgets() {
         const bool tab_row = (rr - cheap - 1) % 2 == 0 && (rr - cheap - 1) / 2 < k;
         row_cells(G, s, rr, nu(0), tab_row ? nu(2) : nu(3));  // column 2 of a tab row: the C cell below
       }
-      row_cells(G, s, grow, nu(0), w1_);
-      tab(G, s, grow, w1_, +1);  // the outer end, 2 w1 from M
+      row_cells(G, s, grow, nu(0), far_u());
+      tab(G, s, grow, far_u(), +1);  // the outer end: every base pose at least w1 from M
       for (int j = 0; j < k; ++j) connection(i, s, G, cheap, j, legs[j]);
     }
   }
@@ -577,8 +592,12 @@ void Layout::scene_frame(double S, json& scene) const {
   }
   scene["exits"] = ex;
   scene["start"] = "M";
-  scene["robot"] = {{"radius", 30.0 * S}};
-  scene["gripper"] = {{"max_opening", 40.0 * S}, {"finger", {{"width", 26.0 * S}, {"depth", 14.0 * S}}}, {"reach", R_ * S}};
+  scene["robot"] = {{"radius", ROBOT_R * S}};
+  scene["gripper"] = {{"max_opening", OPENING * S}, {"finger", {{"width", FINGER_W * S}, {"depth", FINGER_D * S}}}, {"reach", R_ * S}};
+  // The whole robot model, stated (docs/scene.md, "Base models").
+  scene["planner"] = {{"disc_sides", DISC_SIDES}, {"grasp_positions", 3},
+                      {"base_model", continuous_ ? "continuous" : "discrete"}, {"antipodal_tolerance", 5}};
+  if (!continuous_) scene["planner"]["base_angles"] = {0};
 }
 
 // Upper bound on a round trip from `exit` to tab t's farthest base pose.
@@ -639,7 +658,7 @@ void Layout::threshold(double S, SceneBuild& out) const {
     return best;
   };
   auto far_tab = [&](const Tab& t) { return std::fabs((t.x0 + t.x1) / 2) >= W_ / 2; };
-  auto w1_tab = [&](const Tab& t) { return std::fabs(std::fabs((t.x0 + t.x1) / 2) - w1_) < 2 * QC; };
+  auto w1_tab = [&](const Tab& t) { return std::fabs(std::fabs((t.x0 + t.x1) / 2) - far_u()) < 2 * QC; };
   auto local_tab = [&](const Tab& t) { return this->local_tab(t); };
   double T = 0;
   for (int i = 1; i <= n; ++i) {
@@ -695,11 +714,12 @@ json Layout::meta(double S, const SceneBuild& out, const json& ometa) const {
   meta["unsat_gap"] = out.unsat_gap;
   meta["claim"] = "formula satisfiable <=> optimum <= threshold; unsatisfiable => optimum >= threshold + unsat_gap";
   meta["decode"] = "x_v = true iff G_v is removed before the cap";
-  meta["dimensions"] = {{"robot_radius", 30.0 * S},
+  meta["dimensions"] = {{"robot_radius", ROBOT_R * S},
                         {"reach", R_ * S},
-                        {"max_opening", 40.0 * S},
-                        {"finger_width", 26.0 * S},
-                        {"finger_depth", 14.0 * S},
+                        {"max_opening", OPENING * S},
+                        {"finger_width", FINGER_W * S},
+                        {"finger_depth", FINGER_D * S},
+                        {"reach_shift", shift_ * S},
                         {"column", QC * S},
                         {"row", QR * S},
                         // thinnest part that is not a tab: the arms of a C cell
@@ -730,7 +750,7 @@ json Layout::build(double scale, SceneBuild& out) {
   shapes_.assign(K, {});
   // w2 keeps the abstract instance's ratio w2 / w1 (default 4 (n + 2)).
   W_ = w1_ + w1_ * r.params.w2 / r.params.w1;
-  rho_ = 30.0 / std::cos(std::acos(-1.0) / 16);
+  rho_ = ROBOT_R / std::cos(std::acos(-1.0) / DISC_SIDES);
   index_pieces();
   dimensions();
   cap_piece();
@@ -770,7 +790,7 @@ SceneBuild build_scene(const Reduced& r, const SceneParams& p) {
   if (!(std::isfinite(p.robot_radius) && p.robot_radius > 0))
     throw UsageError("reduce --scene: --robot-radius must be a positive number");
   if (!std::isfinite(p.w1) || p.w1 < 0) throw UsageError("reduce --scene: --scene-w1 must be a positive number");
-  const double scale = p.robot_radius / 30.0;
+  const double scale = p.robot_radius / ROBOT_R;
   // The small terms do not depend on w1; measure them once, then choose w1
   // so that they stay below w1 (the UNSAT gap is 2 w1 minus them).
   double w1 = p.w1 / scale;
@@ -784,7 +804,7 @@ SceneBuild build_scene(const Reduced& r, const SceneParams& p) {
     // (they include the geometry around the w1 handles), so re-measure.
     w1 = 1e6;
     for (int it = 0; it < 4; ++it) {
-      Layout probe(r, exits, w1);
+      Layout probe(r, exits, w1, p.continuous_base);
       SceneBuild tmp;
       probe.build(1.0, tmp);
       const double want = std::max(w1_min, std::ceil(1.1 * tmp.small_bound / 1000.0) * 1000.0);
@@ -792,7 +812,7 @@ SceneBuild build_scene(const Reduced& r, const SceneParams& p) {
       w1 = want;
     }
   }
-  Layout lay(r, exits, w1);
+  Layout lay(r, exits, w1, p.continuous_base);
   out.scene = lay.build(scale, out);
   if (p.w1 <= 0 && !(out.small_bound < out.w1))
     throw std::logic_error("reduce --scene: the chosen w1 does not exceed the small terms");

@@ -71,6 +71,11 @@ struct Timing {
 struct PlannerSettings {
   int disc_sides = 16;                        // sides of the polygon circumscribing the robot disc
   int grasp_positions = 3;                    // grasp samples per object edge
+  // The base model (docs/scene.md, "Base models"). Discrete: the base stands
+  // at `reach` from the grasp centre along the grasp axis (both sides) turned
+  // by one of base_angles. Continuous: anywhere on the circle of radius
+  // `reach` around the grasp centre (base_angles unused).
+  bool continuous_base = false;
   std::vector<double> base_angles{0.0};  // base directions (deg) relative to the grasp axis, both sides
   double antipodal_tolerance = 5.0;           // max angle (deg) between the two contact normals' opposition
 };

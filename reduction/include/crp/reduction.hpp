@@ -125,6 +125,8 @@ struct SceneParams {
   int exits = 0;              // 0: r.params.exits; 3 (M, L, R) or 2 (M, S)
   double robot_radius = 30.0; // every length of the layout scales with radius / 30
   double w1 = 0.0;            // <= 0: the smallest round w1 above the small terms
+  bool continuous_base = true; // planner.base_model written into the scene: "continuous" (the base anywhere
+                               // on the reach circle) or "discrete" with base_angles [0] (docs/scene.md)
 };
 
 struct SceneBuild {
