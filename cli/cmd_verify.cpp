@@ -24,9 +24,11 @@ namespace {
 struct VerifyArgs : verify::CampaignSpec {
   std::string report;
   bool no_progress = false;
+  std::string base_model_text = "continuous";  // --base-model
 };
 
-int run_verify(const VerifyArgs& a) {
+int run_verify(VerifyArgs a) {
+  a.discrete_base = a.base_model_text == "discrete";
   verify::CampaignIO io;
   io.log = &std::cerr;
   io.progress = !a.no_progress && isatty(2);
@@ -74,6 +76,9 @@ void add_verify(CLI::App& root, int* exit_code) {
   c->add_option("--max-states", a->max_states, "exact solver's stored-state cap (default 5e6)");
   c->add_option("--max-expansions", a->max_expansions, "exact solver's expansion budget (default none)");
   c->add_flag("--geometric", a->geometric, "check the gadgets built as a scene with the motion/grasp pipeline");
+  c->add_option("--base-model", a->base_model_text,
+                "--geometric: the scenes' base model, continuous (default: anywhere on the reach circle) or discrete ([0])")
+      ->check(CLI::IsMember({"continuous", "discrete"}));
   c->add_option("--rrt-iterations", a->rrt_iterations,
                 "--geometric: RRT* iterations per leg of the replay checker (default 3000; 0: exact replay only)");
   c->callback([a, exit_code] { *exit_code = run_verify(*a); });

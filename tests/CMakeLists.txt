@@ -50,7 +50,7 @@ crp_test(test_sequencing sequencing
 
 crp_test(test_geometry geometry
   SOURCES geometry/test_clusters.cpp geometry/test_generate.cpp geometry/test_generate_large.cpp
-          geometry/test_grasp_windows.cpp geometry/test_manifest_scenes.cpp geometry/test_oracle.cpp
+          geometry/test_base_model.cpp geometry/test_grasp_windows.cpp geometry/test_manifest_scenes.cpp geometry/test_oracle.cpp
           geometry/test_limits.cpp geometry/test_oracle_stages.cpp geometry/test_paths.cpp geometry/test_scene.cpp
           geometry/test_visgraph.cpp geometry/test_voronoi.cpp
   LIBS crp_geometry Eigen3::Eigen Boost::boost)  # Eigen, Boost.Graph: the white-box search test

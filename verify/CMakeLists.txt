@@ -29,6 +29,7 @@ target_link_libraries(crp_scene_check PUBLIC crp_common
 add_library(crp_verify STATIC
   reduction/src/verify_campaign.cpp
   reduction/src/verify_geometric.cpp
+  reduction/src/verify_lemmas.cpp
   reduction/src/verify_planspace.cpp
   reduction/src/verify_reduction.cpp)
 target_include_directories(crp_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reduction/include)

@@ -344,7 +344,6 @@ namespace {
 void add_circle_poses(const Scene& s, const CSpace& cs, const StaticReach& sr, VisGraph& vg, int k, int gi,
                       const Grasp& gr, const std::vector<int>& fb, std::vector<BaseCand>& out) {
   const double R = s.gripper.reach;
-  const double pi = std::acos(-1.0);
   auto add_dir = [&](Point dir) {
     Node nd;
     nd.kind = kBase;
@@ -363,15 +362,10 @@ void add_circle_poses(const Scene& s, const CSpace& cs, const StaticReach& sr, V
     out.push_back(std::move(bc));
   };
   auto at = [](double th) { return Point{std::cos(th), std::sin(th)}; };
+  // The grasp axis first (both sides): the discrete model's [0] poses, bit
+  // for bit, so the continuous model's costs never exceed the discrete ones.
+  for (int side : {1, -1}) add_dir(static_cast<double>(side) * gr.axis);
   for (const Run& a : circle_arcs(cs, k, gr.centre, R)) {
-    // the grasp axis first (both sides): the discrete model's [0] poses,
-    // bit for bit, whenever they lie on a clear arc
-    for (int side : {1, -1}) {
-      const Point dir = static_cast<double>(side) * gr.axis;
-      double th = std::atan2(dir.y, dir.x);
-      if (th < a.u0) th += 2 * pi;
-      if (th > a.u0 && th < a.u1) add_dir(dir);
-    }
     const double inset = std::min(0.05 * (a.u1 - a.u0), 1e-4);
     add_dir(at(a.safe));
     add_dir(at(a.u0 + inset));
@@ -441,13 +435,14 @@ void add_windows(const Scene& s, const CSpace& cs, const StaticReach& sr, VisGra
     if (!ref) continue;
     std::vector<double> fcuts;
     finger_events(c, sp, *ref, fcuts);
-    if (s.planner.continuous_base) {
-      add_circle_windows(c, sp, fcuts, sr, vg, r);
-      continue;
-    }
+    // Continuous: the circles of the finger runs, and the windows of the
+    // grasp axis as in the discrete model [0] (the continuous model's poses
+    // include the discrete [0] model's).
+    if (s.planner.continuous_base) add_circle_windows(c, sp, fcuts, sr, vg, r);
+    const std::vector<double> angles = s.planner.continuous_base ? std::vector<double>{0.0} : s.planner.base_angles;
     const Point vc = 0.5 * (sp.t + sp.v2);
     for (int side : {1, -1})
-      for (double ang : s.planner.base_angles) {
+      for (double ang : angles) {
         const Point dir = rotate(static_cast<double>(side) * ref->axis, ang * deg);
         const Point at_ref = ref->centre + s.gripper.reach * dir;
         std::vector<double> cuts = fcuts;

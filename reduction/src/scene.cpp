@@ -151,7 +151,8 @@ struct Shape {
 
 class Layout {
  public:
-  Layout(const Reduced& r, int exits, double w1, bool continuous) : r_(r), E_(exits), w1_(w1), continuous_(continuous) {}
+  Layout(const Reduced& r, int exits, double w1, const SceneParams& p)
+      : r_(r), E_(exits), w1_(w1), continuous_(p.continuous_base), mutation_(p.mutation) {}
   json build(double scale, SceneBuild& out);
 
  private:
@@ -161,6 +162,7 @@ class Layout {
   double W_ = 0;
   double rho_ = 0;      // the planner's grown robot radius (DISC_SIDES-gon)
   bool continuous_ = true;  // base model written into the scene (docs/scene.md, "Base models")
+  std::string mutation_;    // SceneParams::mutation (lemma mutation tests)
   // Distance beyond a nominal position at which a tab is rooted so that every
   // base pose on its reach circle stays at or beyond the nominal position
   // (the reading's distances are then lower bounds for every base pose).
@@ -331,6 +333,14 @@ void Layout::fold_walls() {
     if (q.x0 < 0 && q.x1 > 0 && k + 1 < obstacles_.size()) throw std::logic_error("scene fold: an obstacle crosses the middle");
     obs.push_back(mirror_rect(q));
   }
+  // The outer hall's part at the fold's middle is walled off from S's side,
+  // under and over the spine, right of the outer handle's reach circle: once
+  // the purples are gone, the emptied blocks open onto it there, and no base
+  // pose in them may be reached from S while the cap stands (docs/reduction.md,
+  // lemma "cap-access").
+  const double xa = -(rho_ + 300), xb = xa + 40;
+  obs.push_back({xa, F_ - 1, xb, yp_ - 28});
+  obs.push_back({xa, yp_ + 28, xb, 2 * yp_ - F_ + 1});
   obstacles_ = obs;
   poly_obstacles_.push_back(outline({{-ud_ + 1, Hh_, Xw0_ + WALL, Y0_ - 1},
                                      {-ud_ + 1, 2 * yp_ - Y0_ + 1, Xw0_ + WALL, 2 * yp_ - Hh_},
@@ -387,7 +397,7 @@ void Layout::dimensions() {
   Hh_ = std::max(HALL_MIN, QR * (rows_ - 1) + 2 * (rho_ + BASE_MARGIN) + 40);
   Y0_ = Hh_ + WALL;
   R_ = yc(0) - (rho_ + BASE_MARGIN + 20);
-  shift_ = R_ + rho_ + REACH_CLEAR;
+  shift_ = mutation_ == "no-reach-shift" ? 0.0 : R_ + rho_ + REACH_CLEAR;
   const double y_max = yc(rows_ - 1);
   F_ = y_max + R_ + 2 * rho_ + 60;       // filler top: no block tab reaches above it
   yo_ = F_ + 80;                          // the cap's outer tab
@@ -399,7 +409,7 @@ void Layout::dimensions() {
   for (int j = 0; j < m; ++j) maxh = std::max(maxh, emb_.height[j]);
   // Inner face of a door: beyond every clause tab's reach circle, so that no
   // base pose in a side column reaches a tab while the cap stands.
-  ud_ = cu(3 * maxh + 2) + 200 + shift_;
+  ud_ = cu(3 * maxh + 2) + 200 + (mutation_ == "no-door-shift" ? 0.0 : shift_);
   xW_ = -(ud_ + DOOR + LCOL);            // workspace's left edge
 }
 
@@ -804,7 +814,7 @@ SceneBuild build_scene(const Reduced& r, const SceneParams& p) {
     // (they include the geometry around the w1 handles), so re-measure.
     w1 = 1e6;
     for (int it = 0; it < 4; ++it) {
-      Layout probe(r, exits, w1, p.continuous_base);
+      Layout probe(r, exits, w1, p);
       SceneBuild tmp;
       probe.build(1.0, tmp);
       const double want = std::max(w1_min, std::ceil(1.1 * tmp.small_bound / 1000.0) * 1000.0);
@@ -812,7 +822,7 @@ SceneBuild build_scene(const Reduced& r, const SceneParams& p) {
       w1 = want;
     }
   }
-  Layout lay(r, exits, w1, p.continuous_base);
+  Layout lay(r, exits, w1, p);
   out.scene = lay.build(scale, out);
   if (p.w1 <= 0 && !(out.small_bound < out.w1))
     throw std::logic_error("reduce --scene: the chosen w1 does not exceed the small terms");

@@ -127,6 +127,11 @@ struct SceneParams {
   double w1 = 0.0;            // <= 0: the smallest round w1 above the small terms
   bool continuous_base = true; // planner.base_model written into the scene: "continuous" (the base anywhere
                                // on the reach circle) or "discrete" with base_angles [0] (docs/scene.md)
+  // For the lemma checks' mutation tests only (docs/reduction.md, "Lemmas"):
+  // "" (none), "no-door-shift" (the doors, hence the side columns, within
+  // reach of the clause tabs), "no-reach-shift" (tabs at their nominal
+  // positions: tilted base poses get closer than the reading's distances).
+  std::string mutation;
 };
 
 struct SceneBuild {

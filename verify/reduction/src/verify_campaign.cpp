@@ -214,6 +214,7 @@ CampaignResult geometric_campaign(const CampaignSpec& a, const CampaignIO& io, c
   g.replay.replan = a.rrt_iterations > 0;
   if (a.rrt_iterations > 0) g.replay.rrt_iterations = a.rrt_iterations;
   g.limits = base.limits;
+  g.scene.continuous_base = !a.discrete_base;
   std::vector<GeoItem> gi;
   for (const Item& it : items) gi.push_back({it.source, it.f});
   const GeoRun run = run_geometric(gi, exit_modes, g, !a.no_shrink, a.cex_dir, io.log);

@@ -353,7 +353,7 @@ GeoCheck check_geometric(const mpsat::Formula& f, const GeoOptions& opt) {
   c.bound = sb.bound;
   c.unsat_gap = sb.unsat_gap;
   c.w1 = sb.w1;
-  const double T = sb.threshold, tol = 1e-9 * T;
+  const double T = sb.threshold, tol = opt.lemma_tolerance * T;
   c.scene_json = sb.scene.dump();
 
   // 1. Valid scene (the rules of `crp scene info`), then the oracle.
@@ -372,9 +372,20 @@ GeoCheck check_geometric(const mpsat::Formula& f, const GeoOptions& opt) {
     if (auto v = forward_plans(f, opt, sp, r, T, tol, c, states)) return stop(v);
 
   // 3. The abstraction check on the forward plans' states and random
-  // reachable states of the abstract instance (seeded), before the search.
+  // reachable states of the abstract instance (seeded), before the search;
+  // the lemmas (docs/reduction.md) on those and on walks of the scene's own moves.
   add_random_states(opt, sp, r, c.objects, states);
   c.abstraction = compare_abstraction(sp, r, states);
+  add_scene_walks(sp, opt.scene_walks, opt.seed, states);
+  reduction::Params lbp = opt.params;
+  lbp.w1 = sb.w1;
+  lbp.w2 = sb.w2;
+  lbp.eps = std::ldexp(1.0, -40);
+  const Reduced lb = reduction::reduce(f, lbp);
+  c.lemmas = check_lemmas(sp, lb, sb, states, opt.lemma_tolerance);
+  for (const LemmaResult& L : c.lemmas)
+    if (!L.ok) return stop(geo_failed("lemma:" + L.name, L.detail));
+  c.certificate = c.sat ? "lemma1-plan" : "lemmas";
 
   // 4. Exact optimum on the scene oracle.
   Result res;
@@ -383,6 +394,11 @@ GeoCheck check_geometric(const mpsat::Formula& f, const GeoOptions& opt) {
   std::vector<ObjectSet> along;
   add_prefixes(sp.num_objects(), res.steps, along);
   merge_abstraction(c.abstraction, compare_abstraction(sp, r, along));
+  for (const LemmaResult& L : check_lemmas(sp, lb, sb, along, opt.lemma_tolerance))
+    if (L.name == "dominance") {
+      c.lemmas.push_back({"dominance (optimal plan's states)", L.ok, L.detail});
+      if (!L.ok) return stop(geo_failed("lemma:dominance", L.detail));
+    }
 
   // 5. Theorem 1 in geometry, and the backward map.
   return stop(theorem1(f, opt, sp, r, sb, res, tol, c));
@@ -453,6 +469,10 @@ std::string geo_check_json(const GeoCheck& c) {
                   {"state", m.state}, {"dominated", m.dominated}});
   ab["examples"] = ex;
   j["abstraction"] = ab;
+  json lem = json::array();
+  for (const LemmaResult& L : c.lemmas) lem.push_back({{"lemma", L.name}, {"ok", L.ok}, {"detail", L.detail}});
+  j["lemmas"] = lem;
+  if (!c.certificate.empty()) j["certificate"] = c.certificate;
   return j.dump();
 }
 
@@ -491,6 +511,8 @@ GeoRun run_geometric(const std::vector<GeoItem>& items, const std::vector<int>& 
   double max_dev = 0, min_sat_margin = kInf, min_unsat_margin = kInf, slowest = 0;
   std::uint64_t scene_only = 0, abstract_only = 0, undominated = 0;
   std::string slowest_src;
+  std::map<std::string, std::pair<int, int>> lemma_counts;  // name -> (checked, passed)
+  std::map<std::string, int> certificates;
   for (int ex : exits) {
     GeoOptions opt = base;
     opt.params.exits = ex;
@@ -501,6 +523,12 @@ GeoRun run_geometric(const std::vector<GeoItem>& items, const std::vector<int>& 
       row["dimacs"] = mpsat::to_dimacs(it.f);
       rows.push_back(row);
       if (c.outcome == Outcome::pass) ++run.pass;
+      for (const LemmaResult& L : c.lemmas) {
+        auto& lc = lemma_counts[L.name];
+        ++lc.first;
+        lc.second += L.ok;
+      }
+      if (c.outcome == Outcome::pass && !c.certificate.empty()) ++certificates[c.certificate];
       run.unconfirmed += c.unconfirmed;
       if (c.outcome == Outcome::unknown) ++run.unknown;
       if (c.outcome != Outcome::unknown) (c.sat ? run.sat : run.unsat)++;
@@ -532,6 +560,18 @@ GeoRun run_geometric(const std::vector<GeoItem>& items, const std::vector<int>& 
      << "  abstraction check: largest cost deviation " << num(max_dev) << "; one-sided moves: " << scene_only
      << " scene-only, " << abstract_only << " abstract-only (" << undominated << " not dominated)\n"
      << "  slowest: " << slowest_src << ", " << slowest << " s\n";
+  os << "  lemmas (checked / passed):";
+  json lemmas = json::object(), certs = json::object();
+  for (const auto& [name, cnt] : lemma_counts) {
+    os << " " << name << " " << cnt.first << "/" << cnt.second << ";";
+    lemmas[name] = {{"checked", cnt.first}, {"passed", cnt.second}};
+  }
+  os << "\n  certificates:";
+  for (const auto& [name, cnt] : certificates) {
+    os << " " << name << " " << cnt << ";";
+    certs[name] = cnt;
+  }
+  os << " (SAT: Lemma 1's plan confirmed by the scene checker; UNSAT: the lemmas, astar's optimum a cross-check)\n";
   run.summary = os.str();
   json rep;
   rep["format"] = "crp-verify-report";
@@ -541,6 +581,8 @@ GeoRun run_geometric(const std::vector<GeoItem>& items, const std::vector<int>& 
   rep["settings"] = {{"solver", base.solver}, {"models", base.forward_max_models},
                      {"rrt_iterations", base.replay.rrt_iterations}, {"replay_seed", base.replay.seed},
                      {"robot_radius", base.scene.robot_radius}, {"random_states", base.random_states},
+                     {"base_model", base.scene.continuous_base ? "continuous" : "discrete"},
+                     {"scene_walks", base.scene_walks}, {"lemma_tolerance", base.lemma_tolerance},
                      {"max_states", base.limits.max_states}};
   rep["counts"] = {{"pass", run.pass}, {"fail", run.fail},   {"unknown", run.unknown},
                    {"sat", run.sat},   {"unsat", run.unsat}, {"unconfirmed", run.unconfirmed}};
@@ -548,6 +590,8 @@ GeoRun run_geometric(const std::vector<GeoItem>& items, const std::vector<int>& 
                         {"undominated", undominated}};
   rep["margins"] = {{"sat_min", std::isfinite(min_sat_margin) ? json(min_sat_margin) : json(nullptr)},
                     {"unsat_min", std::isfinite(min_unsat_margin) ? json(min_unsat_margin) : json(nullptr)}};
+  rep["lemmas"] = lemmas;
+  rep["certificates"] = certs;
   rep["checks"] = rows;
   rep["failures"] = failures;
   rep["time_s"] = secs_all;

@@ -117,6 +117,7 @@ struct CampaignSpec {
   std::uint64_t max_expansions = 0;              // 0: no budget
   bool geometric = false;                        // the gadgets as a scene (docs/reduction.md), run_geometric
   unsigned rrt_iterations = 3000;                // geometric: RRT* iterations per leg; 0 = exact replay only
+  bool discrete_base = false;                    // geometric: scenes with base_model "discrete" [0] (default continuous)
 };
 
 // Where the campaign talks: `log` gets one FAIL block per failure and, when

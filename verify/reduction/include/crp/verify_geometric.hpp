@@ -28,6 +28,8 @@ struct GeoOptions {
   int forward_max_models = 4;        // Lemma 1's plans replayed for up to this many models
   scene_check::Options replay;       // the independent checker (RRT* iterations, seed)
   int random_states = 8;             // abstraction check: random reachable states (seeded)
+  int scene_walks = 8;               // lemma "dominance": seeded random walks of the scene's own moves
+  double lemma_tolerance = 1e-9;     // relative tolerance of every comparison (lemma "margin")
   std::uint64_t seed = 1;
   Limits limits;                     // per exact solve
 };
@@ -51,6 +53,15 @@ struct AbstractionReport {
   std::vector<OneSidedMove> examples;  // the first few of each kind
 };
 
+// One lemma of the geometric theorem checked on one scene (docs/reduction.md,
+// "The geometric theorem, as lemmas"): travel, positions, cap-access,
+// dominance, margin.
+struct LemmaResult {
+  std::string name;
+  bool ok = true;
+  std::string detail;  // the figures, or the first violation
+};
+
 struct GeoCheck {
   Outcome outcome = Outcome::pass;
   std::string claim;     // valid | forward | threshold | gap | backward (as in check_formula)
@@ -71,6 +82,8 @@ struct GeoCheck {
   int stray_grasps = 0;              // of those, grasps not on a handle of meta.handles
   std::string stray_example;
   AbstractionReport abstraction;
+  std::vector<LemmaResult> lemmas;   // every lemma checked, in order
+  std::string certificate;           // what decided: "lemma1-plan" (SAT), "lemmas" (UNSAT, astar's optimum a cross-check)
   std::string scene_json, bad_plan_json;
 };
 
@@ -98,6 +111,15 @@ nlohmann::json scene_plan_json(const geo::SceneProblem& sp, const Result& res, c
 // The abstraction check over the given removed sets.
 AbstractionReport compare_abstraction(const geo::SceneProblem& sp, const reduction::Reduced& r,
                                       const std::vector<ObjectSet>& states);
+
+// The lemmas on one scene: `lb` is the reading with the scene's w1, w2 and
+// eps = 2^-40 (its local moves cost next to nothing, so it bounds the scene
+// from below), `states` the removed sets at which "dominance" is checked.
+std::vector<LemmaResult> check_lemmas(const geo::SceneProblem& sp, const reduction::Reduced& lb,
+                                      const reduction::SceneBuild& sb, const std::vector<ObjectSet>& states,
+                                      double tolerance);
+// Seeded random walks of the scene's own moves: every state on them.
+void add_scene_walks(const geo::SceneProblem& sp, int walks, std::uint64_t seed, std::vector<ObjectSet>& states);
 
 // Steps of a scene plan (objects by name) -> the assignment it encodes.
 reduction::Decoded decode_scene_plan(const reduction::Reduced& r, const nlohmann::json& plan, const std::string& where);

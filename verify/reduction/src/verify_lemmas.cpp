@@ -1,0 +1,228 @@
+// The lemmas of the geometric reduction (docs/reduction.md, "The geometric
+// theorem, as lemmas"; paper Section 4.4, Theorem 1 and Corollary 1 carried
+// into the scene), each checked on every scene by `crp verify reduction
+// --geometric`, each able to fail (tests/verify/verify_lemmas_test.cpp breaks
+// the layout and watches the lemma that must catch it):
+//   travel     the scene's exit travel is at least the reading's, every pair;
+//   positions  every base pose over the continuum of a long handle is at
+//              least the reading's distance from the exits (Euclidean);
+//   cap-access while the cap stands, no object but the cap can be removed
+//              through a side exit (monotonicity: checked at the largest
+//              such state, exactly over the reach circle by the oracle);
+//   dominance  every scene move costs at least the reading's cheapest way
+//              of the same (enter, leave) trip, zero slack, at every state
+//              sampled (the plans' states and seeded walks of both sides);
+//   margin     the floating-point tolerance stays far below the gap.
+#include <crp/verify_geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <sstream>
+#include <tuple>
+
+namespace crp::verify {
+namespace {
+
+using nlohmann::json;
+using reduction::Role;
+
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(12);
+  os << x;
+  return os.str();
+}
+
+struct Box {
+  double x0, y0, x1, y1;
+};
+double dist_to_box(double x, double y, const Box& b) {
+  const double dx = std::max({b.x0 - x, 0.0, x - b.x1}), dy = std::max({b.y0 - y, 0.0, y - b.y1});
+  return std::hypot(dx, dy);
+}
+
+struct ExitMid {
+  std::string name;
+  double x, y;
+};
+std::vector<ExitMid> exit_mids(const json& scene) {
+  std::vector<ExitMid> out;
+  for (const json& e : scene["exits"])
+    out.push_back({e["name"].get<std::string>(), (e["from"][0].get<double>() + e["to"][0].get<double>()) / 2,
+                   (e["from"][1].get<double>() + e["to"][1].get<double>()) / 2});
+  return out;
+}
+
+LemmaResult travel_lemma(const geo::SceneProblem& sp, const AbstractProblem& ap) {
+  LemmaResult L{"travel", true, ""};
+  double least = kInf;
+  for (int a = 0; a < sp.num_exits(); ++a)
+    for (int b = 0; b < sp.num_exits(); ++b) {
+      if (a == b) continue;
+      const double d = sp.travel(a, b) - ap.travel(a, b);
+      least = std::min(least, d);
+      if (d < 0 && L.ok) {
+        L.ok = false;
+        L.detail = "travel " + sp.exit_name(a) + "-" + sp.exit_name(b) + " is " + num(sp.travel(a, b)) +
+                   " in the scene, below the reading's " + num(ap.travel(a, b));
+      }
+    }
+  if (L.ok) L.detail = "every exit pair; least excess " + num(least);
+  return L;
+}
+
+// The reading's distance that a handle of object k stands for (0: a local
+// handle), and from which exits it is measured.
+struct Nominal {
+  double dist = 0;
+  std::vector<int> from;  // exit indices
+};
+Nominal nominal(const reduction::Reduced& r, int k, const Box& h, const std::string& base, double w1, double W, int exits) {
+  const Role ro = r.pieces[k].role;
+  const double u = std::max(std::fabs(h.x0), std::fabs(h.x1));
+  if (ro == Role::cap && base != "below") {  // the outer handle: W from the side exits
+    Nominal nm{W, {}};
+    for (int e = 1; e < exits; ++e) nm.from.push_back(e);
+    return nm;
+  }
+  if ((ro == Role::green || ro == Role::orange) && u >= w1 / 2 && u < W / 2) return {w1, {0}};
+  if ((ro == Role::clause || ro == Role::lime || ro == Role::yellow) && u >= W / 2) return {W, {0}};
+  return {0, {}};
+}
+
+// Every base pose of a handle lies within `reach` of its box; the exits'
+// midpoints must be at least the reading's distance + reach away from it.
+LemmaResult positions_lemma(const geo::SceneProblem& sp, const reduction::Reduced& r, const json& scene, double w1,
+                            double W) {
+  LemmaResult L{"positions", true, ""};
+  const double R = scene["gripper"]["reach"].get<double>();
+  const auto mids = exit_mids(scene);
+  int checked = 0;
+  double least = kInf;
+  for (const json& h : scene["meta"]["handles"]) {
+    const int k = object_index(r.instance, h["object"].get<std::string>());
+    if (k < 0) continue;
+    const Box b{h["x"][0].get<double>(), h["y"][0].get<double>(), h["x"][1].get<double>(), h["y"][1].get<double>()};
+    const Nominal nm = nominal(r, k, b, h.value("base", std::string()), w1, W, sp.num_exits());
+    for (int e : nm.from) {
+      ++checked;
+      const double d = dist_to_box(mids[e].x, mids[e].y, b) - R - nm.dist;
+      least = std::min(least, d);
+      if (d < 0 && L.ok) {
+        L.ok = false;
+        L.detail = "a base pose of " + h["object"].get<std::string>() + "'s handle at x [" + num(b.x0) + ", " + num(b.x1) +
+                   "] may stand " + num(-d) + " closer to " + mids[e].name + " than the reading's " + num(nm.dist);
+      }
+    }
+  }
+  if (L.ok) L.detail = std::to_string(checked) + " (handle, exit) pairs; least excess " + num(least);
+  return L;
+}
+
+LemmaResult cap_access_lemma(const geo::SceneProblem& sp, const reduction::Reduced& r) {
+  LemmaResult L{"cap-access", true, ""};
+  const int n = sp.num_objects();
+  int checked = 0;
+  for (int k = 0; k < n && L.ok; ++k) {
+    if (k == r.cap) continue;
+    ObjectSet R(n);
+    for (int j = 0; j < n; ++j)
+      if (j != k && j != r.cap) R.add(j);
+    std::vector<Move> mv;
+    sp.available(R, mv);
+    ++checked;
+    for (const Move& m : mv)
+      if (m.object == k && (m.enter != 0 || m.leave != 0)) {
+        L.ok = false;
+        L.detail = sp.object_name(k) + " can be removed (" + sp.exit_name(m.enter) + ", " + sp.exit_name(m.leave) +
+                   ") at cost " + num(m.cost) + " while the cap stands (every other object gone)";
+        break;
+      }
+  }
+  if (L.ok) L.detail = std::to_string(checked) + " objects: only M while the cap stands";
+  return L;
+}
+
+using Key = std::tuple<int, int, int>;
+std::map<Key, double> moves_at(const Problem& p, const ObjectSet& R) {
+  std::vector<Move> mv;
+  p.available(R, mv);
+  std::map<Key, double> out;
+  for (const Move& m : mv) {
+    auto [it, fresh] = out.emplace(Key{m.object, m.enter, m.leave}, m.cost);
+    if (!fresh) it->second = std::min(it->second, m.cost);
+  }
+  return out;
+}
+
+LemmaResult dominance_lemma(const geo::SceneProblem& sp, const AbstractProblem& ap, const std::vector<ObjectSet>& states,
+                            std::uint64_t& moves) {
+  LemmaResult L{"dominance", true, ""};
+  double least = kInf;
+  for (const ObjectSet& R : states) {
+    const auto ms = moves_at(sp, R), ma = moves_at(ap, R);
+    for (const auto& [key, c] : ms) {
+      ++moves;
+      const auto [k, a, b] = key;
+      double way = kInf;
+      for (const auto& [ka, ca] : ma)
+        if (std::get<0>(ka) == k) way = std::min(way, ap.travel(a, std::get<1>(ka)) + ca + ap.travel(std::get<2>(ka), b));
+      const double d = c - way;
+      least = std::min(least, d);
+      if (d < -1e-9 * std::max(1.0, way) && L.ok) {
+        std::string st;
+        for (int j = 0; j < sp.num_objects(); ++j)
+          if (R.has(j)) st += (st.empty() ? "" : ", ") + sp.object_name(j);
+        L.ok = false;
+        L.detail = sp.object_name(k) + " (" + sp.exit_name(a) + ", " + sp.exit_name(b) + ") costs " + num(c) +
+                   " in the scene, " + (std::isinf(way) ? std::string("and the reading has no way") : "below the reading's " + num(way)) +
+                   ", after {" + st + "}";
+      }
+    }
+  }
+  if (L.ok) L.detail = std::to_string(moves) + " moves at " + std::to_string(states.size()) + " states; least excess " + num(least);
+  return L;
+}
+
+}  // namespace
+
+void add_scene_walks(const geo::SceneProblem& sp, int walks, std::uint64_t seed, std::vector<ObjectSet>& states) {
+  std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ull + 29);
+  const int n = sp.num_objects();
+  for (int w = 0; w < walks; ++w) {
+    ObjectSet R(n);
+    const int stop = static_cast<int>(rng() % static_cast<std::uint64_t>(std::max(1, n)));
+    for (int t = 0; t < stop; ++t) {
+      std::vector<Move> mv;
+      sp.available(R, mv);
+      if (mv.empty()) break;
+      R.add(mv[rng() % mv.size()].object);
+      states.push_back(R);
+    }
+  }
+}
+
+std::vector<LemmaResult> check_lemmas(const geo::SceneProblem& sp, const reduction::Reduced& lb,
+                                      const reduction::SceneBuild& sb, const std::vector<ObjectSet>& states,
+                                      double tolerance) {
+  AbstractProblem ap(lb.instance);
+  const double w1 = sb.w1, W = sb.w1 + sb.w2;
+  std::vector<LemmaResult> out;
+  out.push_back(travel_lemma(sp, ap));
+  out.push_back(positions_lemma(sp, lb, sb.scene, w1, W));
+  out.push_back(cap_access_lemma(sp, lb));
+  std::uint64_t moves = 0;
+  out.push_back(dominance_lemma(sp, ap, states, moves));
+  // margin: every comparison of this check allows `tolerance` x T_geo.
+  LemmaResult m{"margin", true, ""};
+  const double tol = tolerance * sb.threshold;
+  m.ok = tol * 100 < sb.unsat_gap;
+  m.detail = "tolerance " + num(tol) + " (" + num(tolerance) + " x T_geo) against unsat_gap " + num(sb.unsat_gap) +
+             (m.ok ? ": below 1 %" : ": not below 1 % of the gap");
+  out.push_back(m);
+  return out;
+}
+
+}  // namespace crp::verify
