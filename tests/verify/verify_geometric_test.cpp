@@ -202,3 +202,87 @@ TEST_CASE("gadget scenes: a local piece's cheapest way is its own round trip fro
     CHECK(local >= 15);  // G/O lowest parts, purples, connections' inner ends, grays, the cap
   }
 }
+
+// ---------------------------------------------------------------- lemmas ---
+// docs/reduction.md, "The geometric theorem, as lemmas": every lemma holds
+// on the construction in the continuous base model, and each is caught by
+// the lemma it breaks when the layout (or the tolerance) is broken.
+
+namespace {
+
+const v::LemmaResult* lemma(const v::GeoCheck& c, const std::string& name) {
+  for (const auto& L : c.lemmas)
+    if (L.name == name) return &L;
+  return nullptr;
+}
+
+v::GeoOptions lemma_options(int exits, const std::string& mutation = "") {
+  v::GeoOptions o = options(exits);
+  o.replay.replan = false;  // the exact replay decides the forward plans; RRT* is not what is tested here
+  o.scene.mutation = mutation;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("geometric lemmas: all hold in the continuous model, both exit counts", "[verify][geometric][lemmas]") {
+  for (const char* text : {"p cnf 2 2\n1 2 0\n-1 -2 0\n", "p cnf 3 4\n1 0\n1 2 3 0\n-1 0\n-1 -2 -3 0\n"})
+    for (int exits : {3, 2}) {
+      const auto f = crp::mpsat::parse(text, "lemma");
+      const v::GeoCheck c = v::check_geometric(f, lemma_options(exits));
+      INFO(exits << " exits: " << c.message);
+      REQUIRE(c.outcome == v::Outcome::pass);
+      CHECK(nlohmann::json::parse(c.scene_json)["planner"]["base_model"] == "continuous");
+      for (const char* name : {"travel", "positions", "cap-access", "dominance", "margin"}) {
+        const v::LemmaResult* L = lemma(c, name);
+        REQUIRE(L != nullptr);
+        INFO(name << ": " << L->detail);
+        CHECK(L->ok);
+      }
+      CHECK(c.certificate == (c.sat ? "lemma1-plan" : "lemmas"));
+      if (!c.sat) CHECK(c.opt >= c.threshold + c.unsat_gap);
+    }
+}
+
+TEST_CASE("geometric lemmas: a broken layout is caught by the lemma it breaks", "[verify][geometric][lemmas]") {
+  const auto f = crp::mpsat::parse("p cnf 3 4\n1 0\n1 2 3 0\n-1 0\n-1 -2 -3 0\n", "F1");
+  // Doors (and so the side columns) within reach of the clause tabs: a base
+  // pose in L's or S's column grasps a clause while the cap stands.
+  for (int exits : {3, 2}) {
+    const v::GeoCheck c = v::check_geometric(f, lemma_options(exits, "no-door-shift"));
+    INFO(exits << " exits: " << c.message);
+    CHECK(c.outcome == v::Outcome::fail);
+    CHECK(c.claim == "lemma:cap-access");
+  }
+  // Tabs at their nominal positions: a tilted base pose stands closer to M
+  // than the reading's w1 (or W).
+  {
+    const v::GeoCheck c = v::check_geometric(f, lemma_options(3, "no-reach-shift"));
+    INFO(c.message);
+    CHECK(c.outcome == v::Outcome::fail);
+    CHECK(c.claim.rfind("lemma:", 0) == 0);
+    const v::LemmaResult* L = lemma(c, "positions");
+    REQUIRE(L != nullptr);
+    CHECK_FALSE(L->ok);
+  }
+  // The tolerance raised past the margin.
+  {
+    v::GeoOptions o = lemma_options(3);
+    o.lemma_tolerance = 1e-3;
+    const v::GeoCheck c = v::check_geometric(f, o);
+    CHECK(c.outcome == v::Outcome::fail);
+    CHECK(c.claim == "lemma:margin");
+  }
+}
+
+TEST_CASE("geometric lemmas: the discrete [0] model is stated in the file when asked", "[verify][geometric][lemmas]") {
+  const auto f = crp::mpsat::parse("p cnf 2 2\n1 2 0\n-1 -2 0\n", "xor2");
+  v::GeoOptions o = lemma_options(3);
+  o.scene.continuous_base = false;
+  const v::GeoCheck c = v::check_geometric(f, o);
+  INFO(c.message);
+  CHECK(c.outcome == v::Outcome::pass);
+  const auto planner = nlohmann::json::parse(c.scene_json)["planner"];
+  CHECK(planner["base_model"] == "discrete");
+  CHECK(planner["base_angles"] == nlohmann::json({0}));
+}
