@@ -150,12 +150,30 @@ struct Ctx {
   double r() const { return sb.s.disc_radius(); }
 };
 
+// Continuous scenes: every direction is in the model, the distance is not:
+// the base moved along its radius to reach (1 +- d), d in [1e-5, 0.2]
+// (the checker allows 1e-6), paths following it.
+std::optional<Mutant> reach_mutant(const Ctx& c) {
+  Mutant m{c.sb.plan, "gripper.reach"};
+  const std::size_t i = pick(c.g, m.plan["steps"].size());
+  json& st = m.plan["steps"][i];
+  const P centre = 0.5 * (pt(st["grasp"]["contacts"][0]) + pt(st["grasp"]["contacts"][1]));
+  const P dir = unit(pt(st["base"]) - centre);
+  const double d = std::pow(10.0, uniform(c.g, -5, std::log10(0.2))) * (uniform(c.g, 0, 1) < 0.5 ? -1 : 1);
+  const P b = centre + (c.s().reach * (1 + d)) * dir;
+  st["base"] = js(b);
+  st["path_in"].back() = js(b);
+  st["path_out"].front() = js(b);
+  reprice(c.s(), m.plan);
+  return m;
+}
+
 // The base turned about the grasp centre by an angle that is no direction
 // of planner.base_angles (discrete scenes), its disc kept clear if possible:
 // a large turn, or (one in three) a tiny one of 0.001-1 degree, which moves
 // the base by 1.7e-5 to 1.7e-2 reach, above the checker's 1e-6 reach.
 std::optional<Mutant> base_mutant(const Ctx& c) {
-  if (c.s().base_continuous) return std::nullopt;
+  if (c.s().base_continuous) return reach_mutant(c);
   Mutant m{c.sb.plan, "degrees from the"};
   const std::size_t i = pick(c.g, m.plan["steps"].size());
   json& st = m.plan["steps"][i];
