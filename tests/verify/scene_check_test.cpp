@@ -1151,7 +1151,7 @@ TEST_CASE("scene_check exact planner confirms the shipped gadget scenes' astar p
     const json plan = solve_scene(scene);
     sc::Options o;
     o.replan = false;
-    o.exact_max_expansions = 5000;  // each search; the measured maximum is 61
+    o.exact_max_expansions = 5000;  // each search; the measured maximum is 44 per step
     const sc::Report rep = sc::check(scene.dump(), plan.dump(), o);
     INFO(name << "\n" << sc::report_table(rep));
     REQUIRE(rep.readable);
