@@ -1171,3 +1171,27 @@ TEST_CASE("scene_check exact planner confirms the shipped gadget scenes' astar p
     CHECK(searched > 0);  // some legs are not straight lines
   }
 }
+
+TEST_CASE("scene_check: a plan solved on a copy with base_angles [0, 90] is invalid on the [0] file", "[scene_check]") {
+  // The report from outside (docs/replay-checker.md, "What is checked", 4):
+  // before, any base direction at distance reach passed.
+  crp::geo::SceneGenSpec spec;
+  spec.setting = "SRN";
+  spec.objects = 8;
+  spec.exits = 2;
+  spec.seed = 1;
+  const json scene = crp::geo::scene_to_json(crp::geo::generate_scene(spec));
+  json copy = scene;
+  copy["planner"]["base_angles"] = {0, 90};
+  const json plan = solve_scene(copy);
+  sc::Options o;
+  o.replan = false;
+  const sc::Report on_copy = sc::check(copy.dump(), plan.dump(), o);
+  INFO(sc::report_table(on_copy));
+  CHECK(on_copy.verdict == sc::Verdict::valid);
+  const sc::Report on_file = sc::check(scene.dump(), plan.dump(), o);
+  INFO(on_file.message);
+  CHECK(on_file.verdict == sc::Verdict::invalid);
+  CHECK(on_file.message.find("90.0000 degrees from the") != std::string::npos);
+  CHECK(on_file.message.find("planner.base_angles allows \u00b1[0]") != std::string::npos);
+}
