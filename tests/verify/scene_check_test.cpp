@@ -1195,3 +1195,34 @@ TEST_CASE("scene_check: a plan solved on a copy with base_angles [0, 90] is inva
   CHECK(on_file.message.find("90.0000 degrees from the") != std::string::npos);
   CHECK(on_file.message.find("planner.base_angles allows \u00b1[0]") != std::string::npos);
 }
+
+TEST_CASE("scene_check: a long detour to the corridor only r passes is unconfirmed by both planners, never valid",
+          "[scene_check]") {
+  // wall_plan's leg 'a' in: a detour of 60 % before the corridor. The exact
+  // optimum L(r) is far shorter (no confirmation), and no disc r' passes the
+  // corridor, so no path keeps clearance r': no witness, no failure.
+  const json scene = wall_scene();
+  json plan = wall_plan();
+  json& in = plan["steps"][1]["path_in"];
+  const double old_len = polyline(in);
+  in.insert(in.begin() + 1, json{300, 400});
+  const double delta = polyline(in) - old_len;
+  REQUIRE(delta > 0.5 * old_len);
+  plan["steps"][1]["cost"] = plan["steps"][1]["cost"].get<double>() + delta;
+  plan["cost"] = plan["cost"].get<double>() + delta;
+  sc::Options o;
+  o.replan = false;
+  const sc::Report alone = sc::check(scene.dump(), plan.dump(), o);
+  INFO(sc::report_table(alone));
+  REQUIRE(alone.readable);
+  CHECK(alone.verdict == sc::Verdict::unconfirmed);
+  CHECK(alone.steps[1].confirmed_by == "none");
+  CHECK(alone.message.find("lower bound") != std::string::npos);
+  CHECK(alone.steps[1].exact_in < old_len * (1 + 1e-9));  // the corridor leg itself, or shorter
+  o.replan = true;
+  o.rrt_iterations = 3000;
+  const sc::Report both = sc::check(scene.dump(), plan.dump(), o);
+  INFO(sc::report_table(both));
+  CHECK(both.verdict == sc::Verdict::unconfirmed);
+  CHECK(both.steps[1].confirmed_by == "none");
+}
