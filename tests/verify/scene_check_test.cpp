@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
@@ -1225,4 +1226,124 @@ TEST_CASE("scene_check: a long detour to the corridor only r passes is unconfirm
   INFO(sc::report_table(both));
   CHECK(both.verdict == sc::Verdict::unconfirmed);
   CHECK(both.steps[1].confirmed_by == "none");
+}
+
+namespace {
+
+// Dijkstra over a dense visibility graph whose nodes are the corners of a
+// k-gon circumscribing the circle of radius rho round every vertex of every
+// polygon and wall piece (convex or not), with edges wherever the exact disc
+// test passes: every path it finds is a valid disc path, so the exact
+// planner's shortest path can be no longer (docs/replay-checker.md, "The
+// exact planner"). An independent reference: it does not use the corner
+// set, the normal cones, the tangents or the arcs.
+double dense_reference(const sc::World& w, P from, P to, double rho, int k) {
+  std::vector<P> nodes{from, to};
+  std::vector<P> centres;
+  for (const auto* poly : w.obstacles) centres.insert(centres.end(), poly->begin(), poly->end());
+  for (const auto& wl : w.scene->walls) centres.insert(centres.end(), {wl.a, wl.b});
+  const double R = rho / std::cos(std::numbers::pi / k);
+  for (P c : centres)
+    for (int i = 0; i < k; ++i) {
+      const P q = c + R * sc::gm::rotate({1, 0}, (2 * i + 1) * std::numbers::pi / k);
+      if (sc::disc_ok(w, q, rho)) nodes.push_back(q);
+    }
+  const std::size_t n = nodes.size();
+  std::vector<double> d(n, INFINITY);
+  std::vector<bool> done(n, false);
+  d[0] = 0;
+  for (std::size_t it = 0; it < n; ++it) {
+    std::size_t u = n;
+    for (std::size_t v = 0; v < n; ++v)
+      if (!done[v] && (u == n || d[v] < d[u])) u = v;
+    if (u == n || !std::isfinite(d[u])) break;
+    done[u] = true;
+    if (u == 1) break;
+    for (std::size_t v = 0; v < n; ++v) {
+      const double nd = d[u] + sc::gm::dist(nodes[u], nodes[v]);
+      if (!done[v] && nd < d[v] && sc::disc_segment_ok(w, nodes[u], nodes[v], rho)) d[v] = nd;
+    }
+  }
+  return d[1];
+}
+
+}  // namespace
+
+TEST_CASE("scene_check exact planner: never longer than a dense visibility graph's valid path (random, seeded)",
+          "[scene_check]") {
+  // 200 rooms, seed 5, each with 8 random convex polygons (3 to 6 corners,
+  // overlaps allowed) and two random free points; 16-gons round every vertex.
+  // Measured: the reference is at most 0.26 % longer than the exact path.
+  std::mt19937_64 g(5);
+  std::uniform_real_distribution<double> U(0, 1);
+  int compared = 0, bent = 0;
+  double worst = 0;
+  for (int t = 0; t < 200; ++t) {
+    json j = room();
+    j["obstacles"] = json::array();
+    for (int o = 0; o < 8; ++o) {
+      const double cx = 150 + 700 * U(g), cy = 150 + 700 * U(g), rad = 30 + 90 * U(g), phase = 6.3 * U(g);
+      const int m = 3 + static_cast<int>(4 * U(g));
+      json poly = json::array();
+      for (int i = 0; i < m; ++i) {
+        const double a = phase + 2 * std::numbers::pi * (i + 0.6 * U(g)) / m;
+        poly.push_back({cx + rad * std::cos(a), cy + rad * std::sin(a)});
+      }
+      j["obstacles"].push_back({{"polygon", poly}});
+    }
+    const sc::SScene s = sc::read_scene_json(j);
+    const sc::World w = sc::make_world(s, {});
+    P a, b;
+    do a = {40 + 920 * U(g), 40 + 920 * U(g)};
+    while (!sc::disc_ok(w, a, 30));
+    do b = {40 + 920 * U(g), 40 + 920 * U(g)};
+    while (!sc::disc_ok(w, b, 30));
+    const double ref = dense_reference(w, a, b, 30, 16);
+    const sc::ExactLeg e = sc::exact_shortest(w, sc::convex_corners(w), a, b, 30, 1e5, 200000, true);
+    INFO("room " << t << ": exact " << e.length << " (found " << e.found << "), dense reference " << ref);
+    CHECK_FALSE(e.exhausted);
+    if (!std::isfinite(ref)) continue;  // no path the reference can see (the exact one may still find one)
+    ++compared;
+    REQUIRE(e.found);
+    CHECK(e.length <= ref * (1 + 1e-9));
+    // Not too short either: the path itself (arcs circumscribed) passes the
+    // exact disc test and is at most 3e-7 longer. (This caught arcs tested
+    // only against obstacles within rho of the corner, not 2 rho: room 113's
+    // path cut 3.8 % through a polygon's margin.)
+    for (std::size_t i = 1; i < e.path.size(); ++i) CHECK(sc::disc_segment_ok(w, e.path[i - 1], e.path[i], 30));
+    CHECK(sc::polyline_length(e.path) <= e.length * (1 + 1e-6));
+    CHECK(sc::polyline_length(e.path) >= e.length);
+    CHECK(e.length >= ref * (1 - 0.02));  // the 16-gons' rounding and sampled corners
+    worst = std::max(worst, (ref - e.length) / ref);
+    bent += e.expansions > 0;
+  }
+  CHECK(compared >= 150);
+  CHECK(bent >= 50);  // not only straight lines
+  WARN("exact vs dense reference: " << compared << " rooms compared, " << bent << " bent, reference at most "
+                                    << 100 * worst << "% longer");
+}
+
+TEST_CASE("scene_check exact planner: the arc-segment distance against a dense sampling (random, seeded)", "[scene_check]") {
+  // 2000 random arcs (both orientations, sweeps up to 2 pi) and segments,
+  // seed 9; the arc sampled at 4000 points: the exact distance is never above
+  // the sampled minimum, and below it by at most the sampling's chord error.
+  std::mt19937_64 g(9);
+  std::uniform_real_distribution<double> U(0, 1);
+  int crossing = 0;
+  for (int t = 0; t < 2000; ++t) {
+    const P c{100 * U(g), 100 * U(g)}, a{200 * U(g) - 50, 200 * U(g) - 50}, b{200 * U(g) - 50, 200 * U(g) - 50};
+    const double rho = 5 + 40 * U(g), sweep = 2 * std::numbers::pi * U(g), phase = 2 * std::numbers::pi * U(g);
+    const int s = U(g) < 0.5 ? 1 : -1;
+    const P n0{std::cos(phase), std::sin(phase)};
+    const double exact = sc::dist_arc_segment(c, rho, n0, sweep, s, a, b);
+    double sampled = INFINITY;
+    const int m = 4000;
+    for (int i = 0; i <= m; ++i)
+      sampled = std::min(sampled, sc::gm::dist_point_segment(c + rho * sc::gm::rotate(n0, s * sweep * i / m), a, b));
+    INFO("arc " << t << ": exact " << exact << " sampled " << sampled);
+    CHECK(exact <= sampled + 1e-9);
+    CHECK(exact >= sampled - rho * sweep / m);
+    crossing += exact == 0;
+  }
+  CHECK(crossing > 100);  // segments through the arc are among them
 }

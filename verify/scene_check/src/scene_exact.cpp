@@ -186,7 +186,10 @@ struct Search {
     const Corner& c = corners[static_cast<std::size_t>(at.corner)];
     const P n0 = unit(at.t_arr - c.v);
     ++out.validations;
-    const std::array<double, 4> box{c.v.x - rho, c.v.y - rho, c.v.x + rho, c.v.y + rho};
+    // The arc lies within rho of the corner, so what is closer than rho to it
+    // lies within 2 rho: the box must be grown by both.
+    const double g = 2 * rho;
+    const std::array<double, 4> box{c.v.x - g, c.v.y - g, c.v.x + g, c.v.y + g};
     for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
       const auto& b = w.boxes[i];
       if (box[2] < b[0] || b[2] < box[0] || box[3] < b[1] || b[3] < box[1]) continue;
