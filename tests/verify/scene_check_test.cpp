@@ -1271,15 +1271,22 @@ double dense_reference(const sc::World& w, P from, P to, double rho, int k) {
 
 TEST_CASE("scene_check exact planner: never longer than a dense visibility graph's valid path (random, seeded)",
           "[scene_check]") {
-  // 200 rooms, seed 5, each with 8 random convex polygons (3 to 6 corners,
-  // overlaps allowed) and two random free points; 16-gons round every vertex.
-  // Measured: the reference is at most 0.26 % longer than the exact path.
+  // 200 rooms, seed 5 (every other one L-shaped, with two exits), each with
+  // 8 random convex polygons (3 to 6 corners, overlaps allowed) and two
+  // random free points; 16-gons round every vertex.
+  // Measured: the reference is at most 0.26 % longer than the exact path
+  // here; over 6000 rooms (seeds 1-30) up to 21 %, where a gap between 2 r
+  // and 2 r / cos(pi / 16) lets only the exact path through, and never shorter.
   std::mt19937_64 g(5);
   std::uniform_real_distribution<double> U(0, 1);
   int compared = 0, bent = 0;
   double worst = 0;
   for (int t = 0; t < 200; ++t) {
     json j = room();
+    if (t % 2) {  // an L-shaped room (a reflex corner at (500, 500)) with a second exit on the left
+      j["workspace"] = {{0, 0}, {1000, 0}, {1000, 500}, {500, 500}, {500, 1000}, {0, 1000}};
+      j["exits"].push_back({{"name", "W"}, {"from", {0, 600}}, {"to", {0, 800}}});
+    }
     j["obstacles"] = json::array();
     for (int o = 0; o < 8; ++o) {
       const double cx = 150 + 700 * U(g), cy = 150 + 700 * U(g), rad = 30 + 90 * U(g), phase = 6.3 * U(g);
@@ -1313,7 +1320,6 @@ TEST_CASE("scene_check exact planner: never longer than a dense visibility graph
     for (std::size_t i = 1; i < e.path.size(); ++i) CHECK(sc::disc_segment_ok(w, e.path[i - 1], e.path[i], 30));
     CHECK(sc::polyline_length(e.path) <= e.length * (1 + 1e-6));
     CHECK(sc::polyline_length(e.path) >= e.length);
-    CHECK(e.length >= ref * (1 - 0.02));  // the 16-gons' rounding and sampled corners
     worst = std::max(worst, (ref - e.length) / ref);
     bent += e.expansions > 0;
   }
