@@ -1353,3 +1353,54 @@ TEST_CASE("scene_check exact planner: the arc-segment distance against a dense s
   }
   CHECK(crossing > 100);  // segments through the arc are among them
 }
+
+namespace {
+
+// Every point of a scene (workspace, exits, obstacles, objects) or of a plan
+// (contacts, fingers, base, paths) moved by d.
+void shift_points(json& v, P d) {
+  if (v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number()) {
+    v = {v[0].get<double>() + d.x, v[1].get<double>() + d.y};
+    return;
+  }
+  if (v.is_array())
+    for (auto& x : v) shift_points(x, d);
+  if (v.is_object())
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (it.key() != "size" && it.key() != "meta") shift_points(it.value(), d);
+}
+
+}  // namespace
+
+TEST_CASE("scene_check: a plan far from the origin (coordinates 2e8, as in large gadget scenes) stays valid",
+          "[scene_check]") {
+  // A reduced 8-variable formula's scene puts fingers at x = -2.1e8, where
+  // the shoelace area of a 26 x 14 finger in absolute coordinates is off by
+  // 2e-3 (5e-6 relative) and the finger was "not a gripper.finger
+  // rectangle". Areas are now taken in coordinates local to the polygon.
+  const json scene = small_scene();
+  const json plan = solve_scene(scene);
+  sc::Options o;
+  o.replan = false;
+  REQUIRE(sc::check(scene.dump(), plan.dump(), o).verdict == sc::Verdict::valid);
+  for (P d : {P{-213651839.1754695, 52618.052816954994}, P{3.3e8, -1.7e8}}) {
+    json s2 = scene, p2 = plan;
+    shift_points(s2, d);
+    shift_points(p2, d);
+    const sc::Report rep = sc::check(s2.dump(), p2.dump(), o);
+    INFO("offset " << d.x << ", " << d.y << "\n" << sc::report_table(rep));
+    CHECK(rep.verdict == sc::Verdict::valid);
+    // Still exact: a finger mirrored into its object is still caught there.
+    json bad = p2;
+    json& f = bad["steps"][0]["grasp"]["fingers"][0];
+    const P c0{bad["steps"][0]["grasp"]["contacts"][0][0].get<double>(), bad["steps"][0]["grasp"]["contacts"][0][1].get<double>()};
+    const P c1{bad["steps"][0]["grasp"]["contacts"][1][0].get<double>(), bad["steps"][0]["grasp"]["contacts"][1][1].get<double>()};
+    const P a = (1.0 / sc::gm::dist(c0, c1)) * (c1 - c0);
+    for (auto& v : f) {
+      const P q{v[0].get<double>(), v[1].get<double>()};
+      const P m = q + (2 * sc::gm::dot(c0 - q, a)) * a;
+      v = {m.x, m.y};
+    }
+    CHECK(sc::check(s2.dump(), bad.dump(), o).message.find("finger 0 overlaps the grasped object") != std::string::npos);
+  }
+}

@@ -18,9 +18,14 @@ P rotate(P a, double t) {
   return {c * a.x - s * a.y, s * a.x + c * a.y};
 }
 
+// In coordinates local to the first vertex: the shoelace sum in absolute
+// coordinates cancels catastrophically far from the origin (a 26 x 14
+// finger at x = -2.1e8 came out 364.002, 5e-6 off; the gadget scenes of
+// larger formulas are that wide, docs/replay-checker.md).
 double signed_area(const Poly& p) {
+  if (p.empty()) return 0.0;
   double s = 0;
-  for (std::size_t i = 0, n = p.size(); i < n; ++i) s += cross(p[i], p[(i + 1) % n]);
+  for (std::size_t i = 1, n = p.size(); i + 1 < n; ++i) s += cross(p[i] - p[0], p[i + 1] - p[0]);
   return 0.5 * s;
 }
 
@@ -144,7 +149,20 @@ std::vector<Poly> triangulate(const Poly& poly) {
   return tris;
 }
 
-double overlap_area(const Poly& A, const Poly& B) {
+double overlap_area(const Poly& A0, const Poly& B0) {
+  if (A0.empty() || B0.empty()) return 0.0;
+  // Disjoint boxes overlap in nothing; otherwise both polygons in
+  // coordinates local to A's first vertex (exact differences for nearby
+  // points), so that clipping far from the origin keeps its precision.
+  double ax0 = INFINITY, ay0 = INFINITY, ax1 = -INFINITY, ay1 = -INFINITY, bx0 = INFINITY, by0 = INFINITY,
+         bx1 = -INFINITY, by1 = -INFINITY;
+  for (P q : A0) ax0 = std::min(ax0, q.x), ay0 = std::min(ay0, q.y), ax1 = std::max(ax1, q.x), ay1 = std::max(ay1, q.y);
+  for (P q : B0) bx0 = std::min(bx0, q.x), by0 = std::min(by0, q.y), bx1 = std::max(bx1, q.x), by1 = std::max(by1, q.y);
+  if (ax1 < bx0 || bx1 < ax0 || ay1 < by0 || by1 < ay0) return 0.0;
+  const P o = A0[0];
+  Poly A, B;
+  for (P q : A0) A.push_back(q - o);
+  for (P q : B0) B.push_back(q - o);
   auto ta = triangulate(A), tb = triangulate(B);
   double s = 0;
   for (const auto& x : ta)
