@@ -16,6 +16,9 @@
 #include "../../verify/scene_check/src/scene_rrt.hpp"
 
 #include <crp/geometry.hpp>
+#include <crp/mpsat.hpp>
+#include <crp/reduction.hpp>
+#include <crp/verify_geometric.hpp>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -62,8 +65,8 @@ sc::Options exact_only() {
   return o;
 }
 
-Subject subject(const std::string& family, const std::string& name, const json& scene) {
-  Subject sb{family, name, scene, solve_scene(scene), sc::read_scene_json(scene)};
+Subject subject(const std::string& family, const std::string& name, const json& scene, const json& plan = nullptr) {
+  Subject sb{family, name, scene, plan.is_null() ? solve_scene(scene) : plan, sc::read_scene_json(scene)};
   const sc::Report rep = sc::check(scene.dump(), sb.plan.dump(), exact_only());
   INFO(family << " " << name << "\n" << sc::report_table(rep));
   REQUIRE(rep.verdict == sc::Verdict::valid);  // the mutants start from a valid plan
@@ -520,11 +523,36 @@ json generated(const std::string& setting, int objects, int exits, std::uint64_t
   return crp::geo::scene_to_json(crp::geo::generate_scene(spec));
 }
 
+// The gadget scene of a random 8-variable formula (crp mpsat gen --vars 8
+// --clauses 16 --seed 3 --planted) with two exits, 68 objects in a room
+// 2.1e8 wide, and Lemma 1's plan for the planted model (docs/reduction.md):
+// the scale where polygon areas in absolute coordinates lost precision.
+Subject reduced_subject() {
+  const char* text =
+      "c mpsat-order 1 2 3 4 5 6 7 8\np cnf 8 16\n1 3 8 0\n-6 -7 -8 0\n-3 -6 -8 0\n-4 -6 0\n4 7 0\n3 7 8 0\n"
+      "4 7 0\n-3 -4 -6 0\n-2 -3 -8 0\n5 6 7 0\n3 4 7 0\n-4 -5 -6 0\n4 5 7 0\n-1 -2 -8 0\n-5 -6 0\n3 4 0\n";
+  const auto f = crp::mpsat::parse(text, "f8");
+  crp::reduction::Params p;
+  p.exits = 2;
+  const crp::reduction::Reduced r0 = crp::reduction::reduce(f, p);
+  crp::reduction::SceneParams sp_params;
+  sp_params.exits = 2;
+  sp_params.continuous_base = true;  // as `crp reduce --scene` writes it
+  const crp::reduction::SceneBuild b = crp::reduction::build_scene(r0, sp_params);
+  const crp::reduction::Reduced r = crp::verify::reduce_like_scene(f, r0.params, b);
+  const crp::geo::SceneProblem sp(crp::geo::parse_scene(b.scene, "f8 two exits"));
+  // The planted model 1 2 3 4 5 -6 7 -8 (index 0 unused).
+  const crp::Result fr = crp::verify::scene_forward_plan(sp, r, {false, true, true, true, true, true, false, true, false});
+  return subject("reduced", "f8-2exits", b.scene, crp::verify::scene_plan_json(sp, fr, "reduction-forward"));
+}
+
 // Every subject of one run: generated scenes (settings x exits x seeds), the
 // shipped gadget and other scenes, and the authors' test cases imported
 // (when ../shared is there).
-void run_campaign(Tally& t, int objects, int seeds, int per_kind, const std::vector<std::string>& authors) {
+void run_campaign(Tally& t, int objects, int seeds, int per_kind, const std::vector<std::string>& authors,
+                  bool reduced = false) {
   int si = 0;
+  if (reduced) run_subject(reduced_subject(), si++, per_kind, t);
   for (const char* setting : {"SRN", "SRO", "SAN", "CRN"})
     for (int exits = 1; exits <= 3; ++exits)
       for (int seed = 1; seed <= seeds; ++seed)
@@ -562,7 +590,7 @@ void require_all_rejected(const Tally& t, long at_least) {
   }
   // Without ../shared the shipped families alone carry the count.
   long shipped = 0;
-  for (const char* fam : {"generated", "gadget", "shipped"})
+  for (const char* fam : {"generated", "gadget", "shipped", "reduced"})
     if (t.family_made.count(fam)) shipped += t.family_made.at(fam);
   CHECK(shipped >= at_least * 9 / 10);
 }
@@ -580,13 +608,14 @@ TEST_CASE("scene_check mutation campaign: every mutant of a valid plan is invali
 }
 
 TEST_CASE("scene_check mutation campaign, the long run (by hand)", "[.campaign]") {
-  // 48 generated scenes of 12 objects, 2 gadget, 4 shipped, 9 imported; 30
-  // mutants of each kind per plan.
+  // 48 generated scenes of 12 objects, 2 gadget, 4 shipped, 9 imported, and
+  // one reduced 8-variable formula's scene; 30 mutants of each kind per plan.
   Tally t;
   t.seed = campaign_seed();
   run_campaign(t, 12, 4, 30,
                {"5_0.txt", "10_0.txt", "20_0.txt", "30_0.txt", "40_0.txt", "50_0.txt", "2500_env_tetris_10_0.txt",
-                "gazebo_env_5_5_0.txt", "small_env_15_20_0.txt"});
+                "gazebo_env_5_5_0.txt", "small_env_15_20_0.txt"},
+               true);
   store(t, "scene_mutation_campaign.json");
   require_all_rejected(t, 10000);
 }
