@@ -1404,3 +1404,49 @@ TEST_CASE("scene_check: a plan far from the origin (coordinates 2e8, as in large
     CHECK(sc::check(s2.dump(), bad.dump(), o).message.find("finger 0 overlaps the grasped object") != std::string::npos);
   }
 }
+
+TEST_CASE("scene_check: point tolerances are local, not 1e-6 of the room (a grasp 4 off its object in a 1e8 room)",
+          "[scene_check]") {
+  // The gadget scenes' rooms are 1e8 and more wide. Tolerances of 1e-6 x
+  // the room's diagonal (141 here) let a contact, its finger and the base
+  // stand 4 units off the object, or a path start 100 off its exit.
+  json scene = small_scene();
+  scene["workspace"] = {{0, 0}, {1e8, 0}, {1e8, 1e8}, {0, 1e8}};
+  const json plan = solve_scene(scene);
+  sc::Options o;
+  o.replan = false;
+  REQUIRE(sc::check(scene.dump(), plan.dump(), o).verdict == sc::Verdict::valid);
+  auto reprice = [](json& p) {
+    double total = 0;
+    for (auto& st : p["steps"]) {
+      st["cost"] = polyline(st["path_in"]) + polyline(st["path_out"]);  // one exit: no travel
+      total += st["cost"].get<double>();
+    }
+    p["cost"] = total;
+  };
+  json air = plan;
+  json& st = air["steps"][0];
+  const P c0{st["grasp"]["contacts"][0][0].get<double>(), st["grasp"]["contacts"][0][1].get<double>()};
+  const P c1{st["grasp"]["contacts"][1][0].get<double>(), st["grasp"]["contacts"][1][1].get<double>()};
+  const P a = (1.0 / sc::gm::dist(c0, c1)) * (c1 - c0);
+  const P off = -4.0 * a;  // contact 0 and its finger 4 outward; the base follows the centre (2)
+  st["grasp"]["contacts"][0] = {c0.x + off.x, c0.y + off.y};
+  for (auto& v : st["grasp"]["fingers"][0]) v = {v[0].get<double>() + off.x, v[1].get<double>() + off.y};
+  const P base{st["base"][0].get<double>() + 0.5 * off.x, st["base"][1].get<double>() + 0.5 * off.y};
+  for (json* q : {&st["base"], &st["path_in"].back(), &st["path_out"].front()}) *q = {base.x, base.y};
+  reprice(air);
+  const sc::Report r1 = sc::check(scene.dump(), air.dump(), o);
+  INFO(r1.message);
+  CHECK(r1.verdict == sc::Verdict::invalid);
+  CHECK(r1.message.find("grasp contact 0") != std::string::npos);
+  CHECK(r1.message.find("is not on the object's boundary") != std::string::npos);
+  // A path_in starting 100 beside the exit's midpoint (still inside the opening).
+  json slid = plan;
+  json& in = slid["steps"][0]["path_in"];
+  in[0] = {in[0][0].get<double>() + 100 * 0.5, in[0][1].get<double>()};
+  reprice(slid);
+  const sc::Report r2 = sc::check(scene.dump(), slid.dump(), o);
+  INFO(r2.message);
+  CHECK(r2.verdict == sc::Verdict::invalid);
+  CHECK(r2.message.find("path_in starts at") != std::string::npos);
+}

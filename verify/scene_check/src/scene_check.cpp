@@ -109,7 +109,7 @@ struct StepInput {
 // normals and the fingers closing along the contact line.
 void check_contacts(const SScene& s, const StepInput& st) {
   const SObject& ob = s.objects[st.k];
-  const double tol = 1e-6 * s.scale;
+  const double tol = s.local_tol();
   for (int f = 0; f < 2; ++f)
     if (dist_point_boundary(st.contacts[f], ob.shape) > tol)
       throw StepFail{"grasp contact " + std::to_string(f) + " " + fmt(st.contacts[f]) + " is not on the object's boundary"};
@@ -154,7 +154,7 @@ bool finger_rectangle(const SScene& s, const Poly& fp) {
 // still present at the same level or above.
 void check_fingers(const SScene& s, const std::vector<bool>& removed, const StepInput& st) {
   const SObject& ob = s.objects[st.k];
-  const double tol = 1e-6 * s.scale;
+  const double tol = s.local_tol();
   const double farea = s.finger_width * s.finger_depth;
   for (int f = 0; f < 2; ++f) {
     const Poly fp = ccw(st.fingers[f]);
@@ -381,7 +381,7 @@ struct Replay {
     rep.radius = r;
     rep.rrt_radius = r_rrt;
     rep.witness_radius = r_prime;
-    tol = 1e-6 * s.scale;
+    tol = s.local_tol();
     removed.assign(s.objects.size(), false);
     cur = s.start;
   }

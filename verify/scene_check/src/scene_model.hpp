@@ -54,8 +54,16 @@ struct SScene {
   std::vector<double> base_angles{0.0};  // discrete only
   std::vector<SWall> walls;           // boundary minus exits
   double scale = 1;                   // workspace bounding-box diagonal
+  double magnitude = 0;               // largest |coordinate| of the workspace
   // The disc radius the pipeline plans for: the disc, or the one circumscribing the footprint.
   double disc_radius() const;
+  // How far a point of the plan may be from where it must be (a contact from
+  // the outline, a finger from its contact, a path's end from its exit or
+  // base, a point from the room): 1e-5 of the robot's and the gripper's
+  // sizes, plus 1e-12 of the coordinates' size for rounding. Not 1e-6 of the
+  // room: the gadget scenes' rooms are 1e8 and more wide, which let a grasp
+  // stand units off its object (docs/replay-checker.md, "What is checked").
+  double local_tol() const;
 };
 
 // Rectangle by centre, size (length along the angle) and angle in degrees.

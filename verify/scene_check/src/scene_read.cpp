@@ -23,6 +23,10 @@ double SScene::disc_radius() const {
   return std::max(radius, 0.5 * std::hypot(footprint->x, footprint->y));
 }
 
+double SScene::local_tol() const {
+  return 1e-5 * std::max({disc_radius(), max_opening, finger_width, finger_depth}) + 1e-12 * (scale + magnitude);
+}
+
 Poly rect_poly(P c, double length, double width, double angle_deg) {
   const double t = angle_deg * std::numbers::pi / 180.0;
   Poly out;
@@ -108,6 +112,7 @@ void read_room(const json& doc, SScene& s) {
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
   for (P q : s.workspace) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
   s.scale = std::hypot(x1 - x0, y1 - y0);
+  s.magnitude = std::max({std::abs(x0), std::abs(x1), std::abs(y0), std::abs(y1)});
   if (auto it = doc.find("obstacles"); it != doc.end()) {
     if (!it->is_array()) bad("obstacles", "must be an array");
     for (std::size_t i = 0; i < it->size(); ++i)

@@ -74,7 +74,7 @@ bool apart(const std::array<double, 4>& a, const std::array<double, 4>& b) {
 
 bool in_room(const World& w, P p) {
   const Poly& ws = w.scene->workspace;
-  return point_in_polygon(p, ws) || dist_point_boundary(p, ws) <= 1e3 * w.eps;
+  return point_in_polygon(p, ws) || dist_point_boundary(p, ws) <= w.scene->local_tol();
 }
 
 double clearance(const World& w, P p) {
