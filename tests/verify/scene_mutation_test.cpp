@@ -275,8 +275,10 @@ std::pair<P, P> edge_at(const sc::gm::Poly& shape, P q) {
 }
 
 // A grasp the file forbids: a finger mirrored into the grasped object across
-// its contact edge (it still touches its contact), a finger moved onto an
-// object still present, or contact 1 moved along the outline beyond
+// its contact edge (it still touches its contact), the grasp lifted off the
+// object (contact 0 and its finger moved 1e-3 to 5 outward along the grasp
+// axis, the base after the centre: only the contact is wrong), a finger moved
+// onto an object still present, or contact 1 moved along the outline beyond
 // gripper.max_opening.
 std::optional<Mutant> grasp_mutant(const Ctx& c) {
   Mutant m{c.sb.plan, ""};
@@ -293,7 +295,21 @@ std::optional<Mutant> grasp_mutant(const Ctx& c) {
     m.expect = "overlaps the grasped object";
     return m;
   }
-  if (u < 0.7) {  // too wide: contact 1 on the outline, farther than max_opening from contact 0
+  if (u < 0.55) {  // lifted off: contact 0, its finger and the base follow the axis outward
+    json& st = m.plan["steps"][i];
+    const P c0 = pt(gr["contacts"][0]), c1 = pt(gr["contacts"][1]);
+    const P off = -std::pow(10.0, uniform(c.g, -3, std::log10(5.0))) * unit(c1 - c0);
+    gr["contacts"][0] = js(c0 + off);
+    for (auto& v : gr["fingers"][0]) v = js(pt(v) + off);
+    const P b = pt(st["base"]) + 0.5 * off;
+    st["base"] = js(b);
+    st["path_in"].back() = js(b);
+    st["path_out"].front() = js(b);
+    reprice(c.s(), m.plan);
+    m.expect = "is not on the object's boundary";
+    return m;
+  }
+  if (u < 0.75) {  // too wide: contact 1 on the outline, farther than max_opening from contact 0
     const P c0 = pt(gr["contacts"][0]);
     std::vector<P> far;
     for (std::size_t e = 0, n = shape.size(); e < n; ++e)
