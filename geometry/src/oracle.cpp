@@ -136,6 +136,11 @@ int SceneProblem::start() const { return impl_->p.s.start; }
 double SceneProblem::travel(int from, int to) const { return impl_->p.travel[from][to]; }
 const Scene& SceneProblem::scene() const { return impl_->p.s; }
 const std::vector<Grasp>& SceneProblem::grasps(int k) const { return impl_->p.reach.grasps.at(k); }
+std::vector<SceneProblem::BaseCandidate> SceneProblem::base_candidates(int k) const {
+  std::vector<BaseCandidate> out;
+  for (const auto& bc : impl_->p.reach.bases.at(k)) out.push_back({impl_->p.vg.nodes[bc.node].p, bc.grasp, bc.blockers});
+  return out;
+}
 std::string SceneProblem::object_name(int k) const { return impl_->p.s.objects[k].name; }
 std::string SceneProblem::exit_name(int e) const { return impl_->p.s.exits[e].name; }
 

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace v = crp::verify;
@@ -234,7 +235,7 @@ TEST_CASE("geometric lemmas: all hold in the continuous model, both exit counts"
       INFO(exits << " exits: " << c.message);
       REQUIRE(c.outcome == v::Outcome::pass);
       CHECK(nlohmann::json::parse(c.scene_json)["planner"]["base_model"] == "continuous");
-      for (const char* name : {"travel", "positions", "cap-access", "dominance", "margin"}) {
+      for (const char* name : {"travel", "positions", "cap-access", "handles", "dominance", "margin"}) {
         const v::LemmaResult* L = lemma(c, name);
         REQUIRE(L != nullptr);
         INFO(name << ": " << L->detail);
@@ -265,6 +266,25 @@ TEST_CASE("geometric lemmas: a broken layout is caught by the lemma it breaks", 
     const v::LemmaResult* L = lemma(c, "positions");
     REQUIRE(L != nullptr);
     CHECK_FALSE(L->ok);
+  }
+  // The handles lemma on its own (check_geometric stops at the first failed
+  // lemma): with the tabs at their nominal positions, a far end's
+  // straight-line floor drops below the reading's 2 w1.
+  {
+    const red::Reduced r0 = red::reduce(f, red::Params{});
+    red::SceneParams sp;
+    sp.mutation = "no-reach-shift";
+    const red::SceneBuild sb = red::build_scene(r0, sp);
+    crp::geo::SceneProblem scene(crp::geo::parse_scene(sb.scene));
+    red::Params lbp;
+    lbp.w1 = sb.w1;
+    lbp.w2 = sb.w2;
+    lbp.eps = std::ldexp(1.0, -40);
+    const auto lemmas = v::check_lemmas(scene, red::reduce(f, lbp), sb, {}, 1e-9);
+    bool handles_failed = false;
+    for (const auto& L : lemmas)
+      if (L.name == "handles") handles_failed = !L.ok;
+    CHECK(handles_failed);
   }
   // The tolerance raised past the margin.
   {

@@ -210,6 +210,16 @@ class SceneProblem final : public Problem {
   // clearance check), then one per exact grasp window that no other
   // candidate represents (docs/scene.md, "Exact grasp windows"). Thread-safe.
   const std::vector<Grasp>& grasps(int k) const;
+  // Every base-pose candidate of object k (docs/scene.md, "Base models"): the
+  // base centre, its grasp (index into grasps(k)) and the objects that must be
+  // gone before it can be used (fingers, objects on top, the base disc; not
+  // the paths). Immutable data: thread-safe.
+  struct BaseCandidate {
+    Point at;
+    int grasp = 0;
+    std::vector<int> blockers;
+  };
+  std::vector<BaseCandidate> base_candidates(int k) const;
   // Grasp, base pose and paths realising option `option` of object k with
   // `removed` gone; ok=false when that option is unavailable. Thread-safe,
   // concurrent (no cache).

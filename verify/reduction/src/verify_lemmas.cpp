@@ -9,9 +9,11 @@
 //   cap-access while the cap stands, no object but the cap can be removed
 //              through a side exit (monotonicity: checked at the largest
 //              such state, exactly over the reach circle by the oracle);
-//   dominance  every scene move costs at least the reading's cheapest way
-//              of the same (enter, leave) trip, zero slack, at every state
-//              sampled (the plans' states and seeded walks of both sides);
+//   handles    dominance over every state, with no search: per handle and
+//              exit pair, what a removal through it needs and a straight-
+//              line floor of its cost, against the reading's cheapest way;
+//   dominance  the same on the oracle's own costs, zero slack, at every
+//              state sampled (the plans' states and seeded walks of both sides);
 //   margin     the floating-point tolerance stays far below the gap.
 #include <crp/verify_geometric.hpp>
 
@@ -145,6 +147,87 @@ LemmaResult cap_access_lemma(const geo::SceneProblem& sp, const reduction::Reduc
   return L;
 }
 
+// The handle of meta.handles that holds point c, or -1.
+int handle_of(const std::vector<Box>& hb, double x, double y) {
+  for (std::size_t i = 0; i < hb.size(); ++i)
+    if (x >= hb[i].x0 - 1e-6 && x <= hb[i].x1 + 1e-6 && y >= hb[i].y0 - 1e-3 && y <= hb[i].y1 + 1e-3) return static_cast<int>(i);
+  return -1;
+}
+
+// Lemma "handles" (docs/reduction.md): dominance over every state, with no
+// search. A removal of k through handle h from exit a to exit b needs every
+// object that blocks all of h's base-pose candidates (E_h: fingers, objects
+// on top, the base disc) gone, and the cap gone when a or b is a side exit
+// (lemma cap-access); it costs at least the straight-line floor
+// max(0, |a h| - reach) + max(0, |h b| - reach) (every base pose lies within
+// reach of a grasp centre on h). The reading must offer, with those objects
+// gone, a way of the same trip no dearer than that floor.
+LemmaResult handles_lemma(const geo::SceneProblem& sp, const reduction::Reduced& r, const AbstractProblem& ap,
+                          const json& scene) {
+  LemmaResult L{"handles", true, ""};
+  const double R = scene["gripper"]["reach"].get<double>();
+  const auto mids = exit_mids(scene);
+  const int n = sp.num_objects(), E = sp.num_exits();
+  std::vector<Box> hb;
+  std::vector<int> howner;
+  for (const json& h : scene["meta"]["handles"]) {
+    hb.push_back({h["x"][0].get<double>(), h["y"][0].get<double>(), h["x"][1].get<double>(), h["y"][1].get<double>()});
+    howner.push_back(object_index(r.instance, h["object"].get<std::string>()));
+  }
+  int checked = 0, stray = 0;
+  double least = kInf;
+  for (int k = 0; k < n && L.ok; ++k) {
+    // E_h: the objects every candidate on h waits for.
+    std::map<int, std::vector<int>> need;
+    for (const auto& bc : sp.base_candidates(k)) {
+      const geo::Grasp& g = sp.grasps(k)[bc.grasp];
+      const int h = handle_of(hb, g.centre.x, g.centre.y);
+      if (h < 0 || howner[h] != k) {
+        ++stray;
+        continue;
+      }
+      auto [it, fresh] = need.emplace(h, bc.blockers);
+      if (!fresh) {
+        std::vector<int> both;
+        std::set_intersection(it->second.begin(), it->second.end(), bc.blockers.begin(), bc.blockers.end(),
+                              std::back_inserter(both));
+        it->second = both;
+      }
+    }
+    for (const auto& [h, eh] : need)
+      for (int a = 0; a < E && L.ok; ++a)
+        for (int b = 0; b < E && L.ok; ++b) {
+          std::vector<int> req = eh;
+          if (k != r.cap && (a != 0 || b != 0)) req.push_back(r.cap);
+          std::sort(req.begin(), req.end());
+          const double floor = std::max(0.0, dist_to_box(mids[a].x, mids[a].y, hb[h]) - R) +
+                               std::max(0.0, dist_to_box(mids[b].x, mids[b].y, hb[h]) - R);
+          double way = kInf;
+          for (const Option& o : r.instance.objects[k].options)
+            if (std::all_of(o.requires_.begin(), o.requires_.end(),
+                            [&](int j) { return std::binary_search(req.begin(), req.end(), j); }))
+              way = std::min(way, ap.travel(a, o.enter) + o.cost + ap.travel(o.leave, b));
+          ++checked;
+          least = std::min(least, floor - way);
+          if (floor < way - 1e-9 * std::max(1.0, way)) {
+            L.ok = false;
+            std::string rq;
+            for (int j : req) rq += (rq.empty() ? "" : ", ") + sp.object_name(j);
+            L.detail = sp.object_name(k) + " through its handle at x [" + num(hb[h].x0) + ", " + num(hb[h].x1) + "] (" +
+                       sp.exit_name(a) + ", " + sp.exit_name(b) + ") may cost as little as " + num(floor) + " once {" + rq +
+                       "} are gone; the reading's cheapest way then is " +
+                       (std::isinf(way) ? std::string("none") : num(way));
+          }
+        }
+  }
+  if (L.ok && stray > 0) {
+    L.ok = false;
+    L.detail = std::to_string(stray) + " base-pose candidates grasp off every handle";
+  }
+  if (L.ok) L.detail = std::to_string(checked) + " (object, handle, enter, leave); least excess " + num(least);
+  return L;
+}
+
 using Key = std::tuple<int, int, int>;
 std::map<Key, double> moves_at(const Problem& p, const ObjectSet& R) {
   std::vector<Move> mv;
@@ -213,6 +296,7 @@ std::vector<LemmaResult> check_lemmas(const geo::SceneProblem& sp, const reducti
   out.push_back(travel_lemma(sp, ap));
   out.push_back(positions_lemma(sp, lb, sb.scene, w1, W));
   out.push_back(cap_access_lemma(sp, lb));
+  out.push_back(handles_lemma(sp, lb, ap, sb.scene));
   std::uint64_t moves = 0;
   out.push_back(dominance_lemma(sp, ap, states, moves));
   // margin: every comparison of this check allows `tolerance` x T_geo.
