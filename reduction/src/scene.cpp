@@ -536,7 +536,7 @@ void Layout::walls() {
   obstacles_.push_back({-ud_ + 1, Hh_, ud_ - 1, Y0_ - 1});
   for (int s : {-1, 1}) {
     obstacles_.push_back(R(s, ud_, ud_ + DOOR, yrow(0) + 1, F_));
-    obstacles_.push_back(R(s, XC + 1, ud_ - 1, block_top + 1, F_));
+    if (mutation_ != "no-filler") obstacles_.push_back(R(s, XC + 1, ud_ - 1, block_top + 1, F_));
     // Chicanes in the hall between the w1 handles and the clauses: the
     // route inside the workspace from a side exit to the middle becomes
     // longer than the way round outside plus any local trip, as in the
@@ -555,7 +555,7 @@ void Layout::walls() {
     // by local_trip_ / 2; the chicanes make up for it twice over.
     const int nch = E_ == 3 ? CHICANES + static_cast<int>(std::ceil(local_trip_ / per))
                             : static_cast<int>(std::ceil((4 * Ytop_ + 1.5 * local) / per)) + 1;
-    for (int c = 1; c <= nch; ++c) {
+    for (int c = 1; c <= (mutation_ == "no-chicanes" ? 0 : nch); ++c) {
       const double u = w1_ + w2 * c / (nch + 1.0);
       obstacles_.push_back(R(s, u, u + 100, 1, Hh_ - CHICANE_GAP));
       obstacles_.push_back(R(s, u + 400, u + 500, CHICANE_GAP, Hh_ - 1));

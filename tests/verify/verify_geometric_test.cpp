@@ -286,6 +286,26 @@ TEST_CASE("geometric lemmas: a broken layout is caught by the lemma it breaks", 
       if (L.name == "handles") handles_failed = !L.ok;
     CHECK(handles_failed);
   }
+  // A wall removed: without the static filler over the block, a base pose in
+  // the outer hall (reached from L and R) grasps a top row's tab while the
+  // cap stands.
+  {
+    const v::GeoCheck c = v::check_geometric(f, lemma_options(3, "no-filler"));
+    INFO(c.message);
+    CHECK(c.outcome == v::Outcome::fail);
+    CHECK(c.claim == "lemma:cap-access");
+  }
+  // The chicanes dropped: they lengthen the way inside for astar's
+  // free-removal rule; the proof does not rest on them (the reading's W is
+  // below the straight line from a side exit to the middle), so every lemma
+  // still holds and the optimum stays above T_geo + gap.
+  {
+    const v::GeoCheck c = v::check_geometric(f, lemma_options(3, "no-chicanes"));
+    INFO(c.message);
+    CHECK(c.outcome == v::Outcome::pass);
+    for (const auto& L : c.lemmas) CHECK(L.ok);
+    CHECK(c.opt >= c.threshold + c.unsat_gap);
+  }
   // The tolerance raised past the margin.
   {
     v::GeoOptions o = lemma_options(3);

@@ -130,7 +130,10 @@ struct SceneParams {
   // For the lemma checks' mutation tests only (docs/reduction.md, "Lemmas"):
   // "" (none), "no-door-shift" (the doors, hence the side columns, within
   // reach of the clause tabs), "no-reach-shift" (tabs at their nominal
-  // positions: tilted base poses get closer than the reading's distances).
+  // positions: tilted base poses get closer than the reading's distances),
+  // "no-filler" (the static filler over the block removed: the outer hall
+  // opens onto the top rows' reach circles), "no-chicanes" (the hall's
+  // chicanes dropped: they serve astar's free-removal rule, not the proof).
   std::string mutation;
 };
 
