@@ -299,12 +299,25 @@ std::vector<LemmaResult> check_lemmas(const geo::SceneProblem& sp, const reducti
   out.push_back(handles_lemma(sp, lb, ap, sb.scene));
   std::uint64_t moves = 0;
   out.push_back(dominance_lemma(sp, ap, states, moves));
-  // margin: every comparison of this check allows `tolerance` x T_geo.
+  // margin: every comparison of this check allows `tolerance` x T_geo, and
+  // the oracle drops grasp windows narrower than 100 eps (eps = 1e-9 of the
+  // room's diagonal, docs/scene.md): both must stay far below what the proof
+  // rests on, the gap and the narrowest finger run of a tab (its length less
+  // a finger's width).
   LemmaResult m{"margin", true, ""};
   const double tol = tolerance * sb.threshold;
-  m.ok = tol * 100 < sb.unsat_gap;
+  double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
+  for (const json& v : sb.scene["workspace"]) {
+    x0 = std::min(x0, v[0].get<double>()), x1 = std::max(x1, v[0].get<double>());
+    y0 = std::min(y0, v[1].get<double>()), y1 = std::max(y1, v[1].get<double>());
+  }
+  const json& dim = sb.scene["meta"]["dimensions"];
+  const double run = dim["tab"][0].get<double>() - dim["finger_width"].get<double>();
+  const double dropped = 100 * 1e-9 * std::hypot(x1 - x0, y1 - y0);
+  m.ok = tol * 100 < sb.unsat_gap && dropped * 2 < run;
   m.detail = "tolerance " + num(tol) + " (" + num(tolerance) + " x T_geo) against unsat_gap " + num(sb.unsat_gap) +
-             (m.ok ? ": below 1 %" : ": not below 1 % of the gap");
+             "; windows dropped below " + num(dropped) + " against a tab's finger run " + num(run) +
+             (m.ok ? ": below half the run, and below 1 % of the gap" : ": too close");
   out.push_back(m);
   return out;
 }
