@@ -327,6 +327,23 @@ StaticReach static_reach(const Scene& s, const CSpace& cs) {
     sr.parts.push_back(std::move(P));
   }
   sr.known = true;
+  // A grown polygon can bound a face that holds a reachable base pose only
+  // if it meets the reachable parts: a vertex inside one, or an edge across
+  // a part's boundary.
+  sr.relevant.assign(cs.cobs.size(), 0);
+  for (std::size_t i = 0; i < cs.cobs.size(); ++i) {
+    const Polygon& Q = cs.cobs[i].poly;
+    bool rel = false;
+    for (std::size_t v = 0; v < Q.size() && !rel; ++v) rel = sr.may_reach(Q[v]);
+    for (std::size_t pi = 0; pi < sr.parts.size() && !rel; ++pi) {
+      if (!cs.cobs[i].box.overlaps(sr.boxes[pi], cs.eps)) continue;
+      for (const Polygon& ring : sr.parts[pi])
+        for (std::size_t e = 0; e < Q.size() && !rel; ++e)
+          for (std::size_t f = 0; f < ring.size() && !rel; ++f)
+            rel = pl::segments_intersect(Q[e], Q[(e + 1) % Q.size()], ring[f], ring[(f + 1) % ring.size()], cs.eps);
+    }
+    sr.relevant[i] = rel ? 1 : 0;
+  }
   return sr;
 }
 
@@ -403,13 +420,125 @@ std::optional<std::vector<int>> finger_status(const Ctx& c, const PairSpan& sp, 
   return b;
 }
 
+// Where two segments cross (or touch), if they do.
+bool crossing(Point a, Point b, Point c, Point d, Point& x) {
+  const Point e = b - a, f = d - c;
+  const double den = cross(e, f);
+  if (den == 0) return false;
+  const double t = cross(c - a, f) / den, w = cross(c - a, e) / den;
+  if (t < 0 || t > 1 || w < 0 || w > 1) return false;
+  x = a + t * e;
+  return true;
+}
+
+// The grasp parameters u in (u0, u1) of a finger run where the circle of
+// radius R around the grasp centre c(u) = c_ref + (u - ref) vc changes the
+// sequence of faces it crosses (docs/scene.md, "Base models"): where it passes
+// through a vertex of a grown polygon, or through a crossing of two of them,
+// and where it touches an edge's line within the edge. Between two of them
+// every face the circles meet is met by each circle.
+std::vector<double> circle_events(const CSpace& cs, const StaticReach& sr, const PairSpan& sp, const Point cref,
+                                  Point vc, double R, double u0, double u1) {
+  std::vector<double> ev;
+  const double A = dot(vc, vc);
+  if (!(A > 0)) return ev;
+  auto through = [&](Point v) {
+    const Point w = v - cref;
+    const double B = -2 * dot(w, vc), C = dot(w, w) - R * R, disc = B * B - 4 * A * C;
+    if (disc < 0) return;
+    const double sq = std::sqrt(disc);
+    for (double t : {(-B - sq) / (2 * A), (-B + sq) / (2 * A)})
+      if (sp.ref + t > u0 && sp.ref + t < u1) ev.push_back(sp.ref + t);
+  };
+  pl::Box ring;
+  ring.add(cref + (u0 - sp.ref) * vc);
+  ring.add(cref + (u1 - sp.ref) * vc);
+  ring.x0 -= R, ring.y0 -= R, ring.x1 += R, ring.y1 += R;
+  std::vector<const CObs*> near;
+  for (std::size_t i = 0; i < cs.cobs.size(); ++i)
+    if (sr.relevant_cob(i) && cs.cobs[i].box.overlaps(ring, cs.eps)) near.push_back(&cs.cobs[i]);
+  for (const CObs* co : near) {
+    const Polygon& P = co->poly;
+    for (std::size_t j = 0; j < P.size(); ++j) {
+      const Point p = P[j], q = P[(j + 1) % P.size()], d = q - p;
+      through(p);
+      const double L = norm(d);
+      if (!(L > 0)) continue;
+      const Point nn{-d.y / L, d.x / L};
+      const double s0 = dot(cref - p, nn), s1 = dot(vc, nn);
+      if (s1 == 0) continue;
+      for (double sg : {1.0, -1.0}) {
+        const double u = sp.ref + (sg * R - s0) / s1;
+        if (u <= u0 || u >= u1) continue;
+        const double along = dot(cref + (u - sp.ref) * vc - sg * R * nn - p, d) / (L * L);
+        if (along >= 0 && along <= 1) ev.push_back(u);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < near.size(); ++i)
+    for (std::size_t j = i + 1; j < near.size(); ++j) {
+      if (!near[i]->box.overlaps(near[j]->box, cs.eps)) continue;
+      const Polygon &P = near[i]->poly, &Q = near[j]->poly;
+      for (std::size_t a = 0; a < P.size(); ++a)
+        for (std::size_t b = 0; b < Q.size(); ++b) {
+          Point x;
+          if (crossing(P[a], P[(a + 1) % P.size()], Q[b], Q[(b + 1) % Q.size()], x)) through(x);
+        }
+    }
+  std::sort(ev.begin(), ev.end());
+  ev.erase(std::unique(ev.begin(), ev.end()), ev.end());
+  return ev;
+}
+
+// The circle of grasp gr: a candidate on every arc whose face no candidate
+// of k represents yet. Represented: a candidate with the same blocker set,
+// joined to the arc's point by a segment that needs nothing more (so, in
+// every state where either can be used, both can and they are connected).
+void add_face_poses(const Scene& s, const CSpace& cs, const StaticReach& sr, VisGraph& vg, int k, Reach& r,
+                    const Grasp& gr, const std::vector<int>& fb) {
+  const double R = s.gripper.reach;
+  int gi = -1;
+  for (const Run& a : circle_arcs(cs, k, gr.centre, R)) {
+    const Point p = gr.centre + R * Point{std::cos(a.safe), std::sin(a.safe)};
+    if (!sr.may_reach(p)) continue;
+    std::vector<int> all = fb;
+    merge_into(all, a.blockers);
+    bool known = false;
+    for (const BaseCand& bc : r.bases[k]) {
+      if (bc.blockers != all) continue;
+      bool blocked = false;
+      const std::vector<int> seg = cs.segment_blockers(vg.nodes[bc.node].p, p, blocked);
+      if (!blocked && std::includes(all.begin(), all.end(), seg.begin(), seg.end())) {
+        known = true;
+        break;
+      }
+    }
+    if (known) continue;
+    Node nd;
+    nd.kind = kBase;
+    nd.p = p;
+    const int id = vg.add_node(cs, nd);
+    if (id < 0) continue;
+    if (gi < 0) {
+      r.grasps[k].push_back(gr);
+      gi = static_cast<int>(r.grasps[k].size()) - 1;
+    }
+    BaseCand bc{id, gi, fb};
+    merge_into(bc.blockers, vg.nodes[id].blockers);
+    r.bases[k].push_back(std::move(bc));
+  }
+}
+
 // Continuous base model: one more grasp per finger run of a span (its widest
 // stretch's middle) unless a sampled grasp of k already lies in the run, with
-// its circle's candidates (add_circle_poses).
-void add_circle_windows(const Ctx& c, const PairSpan& sp, const std::vector<double>& fcuts, const StaticReach& sr,
-                        VisGraph& vg, Reach& r) {
+// its circle's candidates (add_circle_poses); then one circle between every
+// two events of the run (circle_events), whose new faces get a candidate
+// each (add_face_poses): availability is exact over the run's (u, angle).
+void add_circle_windows(const Ctx& c, const PairSpan& sp, const Grasp& ref, const std::vector<double>& fcuts,
+                        const StaticReach& sr, VisGraph& vg, Reach& r) {
   const Point a = c.s.objects[c.k].shape[sp.edge];
   const std::size_t sampled = r.grasps[c.k].size();
+  const Point vc = 0.5 * (sp.t + sp.v2);
   for (const Run& rn : runs_by(c, sp, fcuts, [&](double u) { return finger_status(c, sp, u, nullptr); })) {
     bool have = false;
     for (std::size_t gi = 0; gi < sampled && !have; ++gi) {
@@ -417,12 +546,22 @@ void add_circle_windows(const Ctx& c, const PairSpan& sp, const std::vector<doub
       const double u = dot(q, sp.t);
       have = std::fabs(cross(sp.t, q)) <= 1e-9 * (1.0 + norm(q)) && u > rn.u0 && u < rn.u1;
     }
-    if (have) continue;
     Grasp gr;
-    auto st = finger_status(c, sp, rn.safe, &gr);
-    if (!st || *st != rn.blockers) continue;
-    r.grasps[c.k].push_back(gr);
-    add_circle_poses(c.s, c.cs, sr, vg, c.k, static_cast<int>(r.grasps[c.k].size()) - 1, gr, *st, r.bases[c.k]);
+    auto st = have ? std::nullopt : finger_status(c, sp, rn.safe, &gr);
+    if (st && *st == rn.blockers) {
+      r.grasps[c.k].push_back(gr);
+      add_circle_poses(c.s, c.cs, sr, vg, c.k, static_cast<int>(r.grasps[c.k].size()) - 1, gr, *st, r.bases[c.k]);
+    }
+    const std::vector<double> ev = circle_events(c.cs, sr, sp, ref.centre, vc, c.s.gripper.reach, rn.u0, rn.u1);
+    std::vector<double> cut{rn.u0};
+    cut.insert(cut.end(), ev.begin(), ev.end());
+    cut.push_back(rn.u1);
+    for (std::size_t i = 0; i + 1 < cut.size(); ++i) {
+      if (cut[i + 1] - cut[i] <= kWindowEps * c.cs.eps) continue;
+      Grasp g;
+      auto fs = finger_status(c, sp, 0.5 * (cut[i] + cut[i + 1]), &g);
+      if (fs && *fs == rn.blockers) add_face_poses(c.s, c.cs, sr, vg, c.k, r, g, *fs);
+    }
   }
 }
 
@@ -438,7 +577,7 @@ void add_windows(const Scene& s, const CSpace& cs, const StaticReach& sr, VisGra
     // Continuous: the circles of the finger runs, and the windows of the
     // grasp axis as in the discrete model [0] (the continuous model's poses
     // include the discrete [0] model's).
-    if (s.planner.continuous_base) add_circle_windows(c, sp, fcuts, sr, vg, r);
+    if (s.planner.continuous_base) add_circle_windows(c, sp, *ref, fcuts, sr, vg, r);
     const std::vector<double> angles = s.planner.continuous_base ? std::vector<double>{0.0} : s.planner.base_angles;
     const Point vc = 0.5 * (sp.t + sp.v2);
     for (int side : {1, -1})

@@ -31,7 +31,9 @@ struct StaticReach {
   bool known = false;
   std::vector<std::vector<Polygon>> parts;  // outer boundary, then holes
   std::vector<pl::Box> boxes;               // of each part's outer boundary
+  std::vector<char> relevant;               // per grown polygon of the C-space: it meets those parts
   bool may_reach(Point p) const;
+  bool relevant_cob(std::size_t i) const { return !known || relevant[i] != 0; }
 };
 StaticReach static_reach(const Scene& s, const CSpace& cs);
 

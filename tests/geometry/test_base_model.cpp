@@ -137,3 +137,30 @@ TEST_CASE("continuous poses include the discrete [0] ones: never dearer, never f
       CHECK(compared > 0);
     }
 }
+
+TEST_CASE("continuous model: a pose met only by grasps between the sampled ones is found", "[base-model]") {
+  // The free C-space is a corridor tip from exit E on the right edge, whose
+  // left end only the reach circles of the last 1.5 units of the grasp span
+  // meet (sideways, 90 degrees off the axis): no uniform grasp sample, no
+  // finger run's middle and no axis pose reaches it. The circles between the
+  // events of the span (docs/scene.md, "Base models") do.
+  json j = test::room();
+  j["exits"] = {{{"name", "E"}, {"from", {1000, 469.25}}, {"to", {1000, 530.75}}}};
+  j["start"] = "E";
+  j["gripper"]["reach"] = 100;
+  j["objects"].push_back(test::rect("bar", 500, 500, 145, 30, 0));
+  j["obstacles"] = {box(0, 0, 1000, 469.25), box(0, 530.75, 1000, 1000), box(0, 469.25, 413, 530.75),
+                    box(587, 469.25, 641, 530.75)};
+  crp::ObjectSet none(1);
+  CHECK_FALSE(offers(SceneProblem(parse_scene(j)), none, 0));  // discrete [0]
+  j["planner"] = {{"base_model", "continuous"}};
+  SceneProblem p(parse_scene(j));
+  REQUIRE(offers(p, none, 0));
+  const StepDetail d = p.detail(none, 0, 0);
+  REQUIRE(d.ok);
+  CHECK(d.base.at.x > 670);
+  CHECK(std::fabs(d.base.at.y - 500) < 1);
+  const Point c{(d.grasp.contact[0].x + d.grasp.contact[1].x) / 2, (d.grasp.contact[0].y + d.grasp.contact[1].y) / 2};
+  CHECK(std::hypot(d.base.at.x - c.x, d.base.at.y - c.y) == Approx(100).epsilon(1e-9));
+  CHECK(c.x > 570);  // a grasp near the span's end, not a sampled one
+}
