@@ -18,6 +18,8 @@
 // the reading (w1, w1 + w2) are where the tabs sit along the hall.
 #include <crp/reduction.hpp>
 
+#include "layout.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -355,25 +357,19 @@ void Layout::fold_walls() {
   xR2_ = Xw0_ + WALL + yp_ / 2;
 }
 
-// Indexes the reduced instance's pieces: the planar embedding, the
-// connection of each (encoded variable, encoded clause), clause and gray objects.
+// The reduced instance's pieces, from the abstract reduction's own layout
+// (layout.hpp: the embedding and every piece's object index), and the
+// encoded clause of each input clause.
 void Layout::index_pieces() {
   const Reduced& r = r_;
-  const int n = r.n, m = r.m;
-  const int K = static_cast<int>(r.instance.objects.size());
-  if (n > 0) emb_ = mpsat::embed(r.encoded);
-  std::vector<int> enc_of_var(r.input.num_vars + 1, 0);
+  const detail::Layout lay = detail::layout_of(r.encoded);
+  emb_ = lay.emb;
+  conn_ = lay.conn;
+  clause_obj_ = lay.clause_obj;
+  gray_[0] = lay.gray_left;
+  gray_[1] = lay.gray_right;
   enc_of_clause_.assign(r.input.clauses.size(), -1);
-  for (int i = 1; i <= n; ++i) enc_of_var[r.var_of[i]] = i;
-  for (int j = 0; j < m; ++j) enc_of_clause_[r.clause_of[j]] = j;
-  clause_obj_.assign(m, -1);
-  for (int k = 0; k < K; ++k) {
-    const Piece& p = r.pieces[k];
-    if (p.role == Role::lime || p.role == Role::yellow) conn_[{enc_of_var[p.var], enc_of_clause_[p.clause]}] = k;
-    if (p.role == Role::clause) clause_obj_[enc_of_clause_[p.clause]] = k;
-    if (p.role == Role::gray_left) gray_[0] = k;
-    if (p.role == Role::gray_right) gray_[1] = k;
-  }
+  for (int j = 0; j < r.m; ++j) enc_of_clause_[r.clause_of[j]] = j;
 }
 
 // Rows and the vertical and horizontal sizes (hall, reach, block, doors).
