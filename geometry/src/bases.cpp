@@ -181,14 +181,11 @@ std::vector<Run> drop_dominated(std::vector<Run> runs) {
   return kept;
 }
 
-// The runs of span sp between the cuts, by `status(u)` (a blocker set, or
-// none where the grasp cannot be used).
+// The runs between consecutive sorted cuts, by `status(x)` at each
+// interval's middle (a blocker set, or none where nothing can be used):
+// maximal stretches of one blocker set, dominated ones dropped.
 template <class Status>
-std::vector<Run> runs_by(const Ctx& c, const PairSpan& sp, std::vector<double> cuts, Status status) {
-  cuts.push_back(sp.u0);
-  cuts.push_back(sp.u1);
-  std::sort(cuts.begin(), cuts.end());
-  const double weps = kWindowEps * c.cs.eps;
+std::vector<Run> runs_between(const std::vector<double>& cuts, double weps, Status status) {
   std::vector<Run> runs;
   bool open = false;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
@@ -210,6 +207,15 @@ std::vector<Run> runs_by(const Ctx& c, const PairSpan& sp, std::vector<double> c
     if (x1 - x0 > runs.back().widest) runs.back().widest = x1 - x0, runs.back().safe = mid;
   }
   return drop_dominated(std::move(runs));
+}
+
+// The runs of span sp between the cuts, by `status(u)`.
+template <class Status>
+std::vector<Run> runs_by(const Ctx& c, const PairSpan& sp, std::vector<double> cuts, Status status) {
+  cuts.push_back(sp.u0);
+  cuts.push_back(sp.u1);
+  std::sort(cuts.begin(), cuts.end());
+  return runs_between(cuts, kWindowEps * c.cs.eps, status);
 }
 
 std::vector<Run> runs_of(const Ctx& c, const PairSpan& sp, Point dir, std::vector<double> cuts) {
@@ -266,29 +272,12 @@ std::vector<Run> circle_arcs(const CSpace& cs, int k, Point c, double R) {
   const double pi = std::acos(-1.0);
   if (cuts.empty()) cuts.push_back(-pi);
   cuts.push_back(cuts.front() + 2 * pi);
-  const double weps = kWindowEps * cs.eps / R;
-  std::vector<Run> runs;
-  bool open = false;
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-    const double x0 = cuts[i], x1 = cuts[i + 1];
-    if (x1 - x0 <= weps) continue;
-    const double mid = 0.5 * (x0 + x1);
+  return runs_between(cuts, kWindowEps * cs.eps / R, [&](double mid) -> std::optional<std::vector<int>> {
     bool blocked = false;
     std::vector<int> b = cs.point_blockers(c + R * Point{std::cos(mid), std::sin(mid)}, blocked);
-    if (blocked || std::binary_search(b.begin(), b.end(), k)) {
-      open = false;
-      continue;
-    }
-    if (open && runs.back().blockers == b) {
-      runs.back().u1 = x1;
-    } else {
-      if (open) runs.back().joins_next = true;
-      runs.push_back(Run{x0, x1, mid, 0.0, std::move(b)});
-      open = true;
-    }
-    if (x1 - x0 > runs.back().widest) runs.back().widest = x1 - x0, runs.back().safe = mid;
-  }
-  return drop_dominated(std::move(runs));
+    if (blocked || std::binary_search(b.begin(), b.end(), k)) return std::nullopt;
+    return b;
+  });
 }
 
 bool in_part(const std::vector<Polygon>& part, Point p) {

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <vector>
+
 namespace crp::geo::test {
 
 // A 1000 x 1000 room with exit "S" (bottom, x in [400, 600]) and, if
@@ -27,6 +29,20 @@ inline nlohmann::json room(bool two_exits = false) {
 
 inline nlohmann::json rect(const std::string& name, double cx, double cy, double l, double w, double angle) {
   return {{"name", name}, {"rectangle", {{"center", {cx, cy}}, {"size", {l, w}}, {"angle", angle}}}};
+}
+
+// An axis-parallel box as a polygon field (obstacles, objects).
+inline nlohmann::json box(double x0, double y0, double x1, double y1) {
+  return {{"polygon", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
+}
+
+// Does the problem offer some removal of object k with R removed?
+inline bool offers(const crp::Problem& p, const crp::ObjectSet& R, int k) {
+  std::vector<crp::Move> mv;
+  p.available(R, mv);
+  for (const auto& m : mv)
+    if (m.object == k) return true;
+  return false;
 }
 
 }  // namespace crp::geo::test

@@ -10,20 +10,10 @@
 
 using namespace crp::geo;
 using nlohmann::json;
+using test::box;
+using test::offers;
 
 namespace {
-
-json box(double x0, double y0, double x1, double y1) {
-  return {{"polygon", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
-}
-
-bool offers(const crp::Problem& p, const crp::ObjectSet& R, int k) {
-  std::vector<crp::Move> mv;
-  p.available(R, mv);
-  for (const auto& m : mv)
-    if (m.object == k) return true;
-  return false;
-}
 
 // A tab (60 x 18) whose base poses straight below and above it (reach 100)
 // are walled off by two static blocks; beside it the circle is free.

@@ -10,18 +10,10 @@
 
 using namespace crp::geo;
 using nlohmann::json;
+using test::box;
+using test::offers;
 
 namespace {
-json box(double x0, double y0, double x1, double y1) {
-  return {{"polygon", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
-}
-bool offers(const crp::Problem& p, const crp::ObjectSet& R, int k) {
-  std::vector<crp::Move> mv;
-  p.available(R, mv);
-  for (const auto& m : mv)
-    if (m.object == k) return true;
-  return false;
-}
 double cost_of(const crp::Problem& p, const crp::ObjectSet& R, int k, int option) {
   std::vector<crp::Move> mv;
   p.available(R, mv);

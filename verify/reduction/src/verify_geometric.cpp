@@ -51,17 +51,8 @@ std::string state_text(const Problem& p, const ObjectSet& R) {
   return "{" + s + "}";
 }
 
-using Key = std::tuple<int, int, int>;  // object, enter, leave
-std::map<Key, double> moves_of(const Problem& p, const ObjectSet& R) {
-  std::vector<Move> mv;
-  p.available(R, mv);
-  std::map<Key, double> out;
-  for (const Move& m : mv) {
-    auto [it, fresh] = out.emplace(Key{m.object, m.enter, m.leave}, m.cost);
-    if (!fresh) it->second = std::min(it->second, m.cost);
-  }
-  return out;
-}
+using Key = TripKey;
+std::map<Key, double> moves_of(const Problem& p, const ObjectSet& R) { return moves_by_trip(p, R); }
 
 // Cheapest way to do (a -> k -> b) with the moves of `other`, outside travel included.
 double via(const Problem& p, const std::map<Key, double>& other, int k, int a, int b) {
@@ -72,6 +63,17 @@ double via(const Problem& p, const std::map<Key, double>& other, int k, int a, i
 }
 
 }  // namespace
+
+std::map<TripKey, double> moves_by_trip(const Problem& p, const ObjectSet& R) {
+  std::vector<Move> mv;
+  p.available(R, mv);
+  std::map<TripKey, double> out;
+  for (const Move& m : mv) {
+    auto [it, fresh] = out.emplace(TripKey{m.object, m.enter, m.leave}, m.cost);
+    if (!fresh) it->second = std::min(it->second, m.cost);
+  }
+  return out;
+}
 
 reduction::Reduced reduce_like_scene(const mpsat::Formula& f, const reduction::Params& p, const reduction::SceneBuild& sb) {
   reduction::Params q = p;

@@ -228,24 +228,12 @@ LemmaResult handles_lemma(const geo::SceneProblem& sp, const reduction::Reduced&
   return L;
 }
 
-using Key = std::tuple<int, int, int>;
-std::map<Key, double> moves_at(const Problem& p, const ObjectSet& R) {
-  std::vector<Move> mv;
-  p.available(R, mv);
-  std::map<Key, double> out;
-  for (const Move& m : mv) {
-    auto [it, fresh] = out.emplace(Key{m.object, m.enter, m.leave}, m.cost);
-    if (!fresh) it->second = std::min(it->second, m.cost);
-  }
-  return out;
-}
-
 LemmaResult dominance_lemma(const geo::SceneProblem& sp, const AbstractProblem& ap, const std::vector<ObjectSet>& states,
                             std::uint64_t& moves) {
   LemmaResult L{"dominance", true, ""};
   double least = kInf;
   for (const ObjectSet& R : states) {
-    const auto ms = moves_at(sp, R), ma = moves_at(ap, R);
+    const auto ms = moves_by_trip(sp, R), ma = moves_by_trip(ap, R);
     for (const auto& [key, c] : ms) {
       ++moves;
       const auto [k, a, b] = key;

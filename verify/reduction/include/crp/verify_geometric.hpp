@@ -16,6 +16,8 @@
 #include <crp/verify.hpp>
 
 #include <cstdint>
+#include <map>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -111,6 +113,10 @@ nlohmann::json scene_plan_json(const geo::SceneProblem& sp, const Result& res, c
 // The abstraction check over the given removed sets.
 AbstractionReport compare_abstraction(const geo::SceneProblem& sp, const reduction::Reduced& r,
                                       const std::vector<ObjectSet>& states);
+
+// A problem's moves at R, cheapest per (object, enter, leave).
+using TripKey = std::tuple<int, int, int>;
+std::map<TripKey, double> moves_by_trip(const Problem& p, const ObjectSet& R);
 
 // The lemmas on one scene: `lb` is the reading with the scene's w1, w2 and
 // eps = 2^-40 (its local moves cost next to nothing, so it bounds the scene
