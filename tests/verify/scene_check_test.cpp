@@ -1450,3 +1450,30 @@ TEST_CASE("scene_check: point tolerances are local, not 1e-6 of the room (a gras
   CHECK(r2.verdict == sc::Verdict::invalid);
   CHECK(r2.message.find("path_in starts at") != std::string::npos);
 }
+
+TEST_CASE("scene_check: an exact search out of its counted budget still gives a lower bound; short of it, unconfirmed",
+          "[scene_check]") {
+  const json scene = wall_scene();
+  const json plan = wall_plan();
+  sc::Options o;
+  o.replan = false;
+  o.exact_max_expansions = 1;  // the corridor leg needs more
+  // After one expansion the smallest f still queued is a lower bound on
+  // every path, already within the default 5 % of the claim: confirmed.
+  const sc::Report loose = sc::check(scene.dump(), plan.dump(), o);
+  INFO(sc::report_table(loose));
+  CHECK(loose.verdict == sc::Verdict::valid);
+  REQUIRE(loose.steps.size() == 2);
+  CHECK(loose.steps[1].confirmed_by == "exact");
+  CHECK(loose.steps[1].exact_in == -1);  // no path found within the budget
+  CHECK(loose.steps[1].exact_lower < loose.steps[1].replay_length);
+  CHECK(loose.steps[1].exact_lower * 1.05 >= loose.steps[1].replay_length);
+  // With a tolerance of 1e-9 that bound is not enough: unconfirmed, naming the budget.
+  o.tolerance = 1e-9;
+  const sc::Report tight = sc::check(scene.dump(), plan.dump(), o);
+  INFO(sc::report_table(tight));
+  CHECK(tight.verdict == sc::Verdict::unconfirmed);
+  CHECK(tight.steps[0].confirmed_by == "exact");  // straight legs need no search
+  CHECK(tight.steps[1].confirmed_by == "none");
+  CHECK(tight.message.find("used its whole budget of 1 expansions") != std::string::npos);
+}
