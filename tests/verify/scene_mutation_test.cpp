@@ -614,11 +614,11 @@ void require_all_rejected(const Tally& t, long at_least) {
 }  // namespace
 
 TEST_CASE("scene_check mutation campaign: every mutant of a valid plan is invalid (counted, seeded)", "[scene_check]") {
-  // 12 generated scenes of 8 objects, 2 gadget, 4 shipped, 2 imported; 10
-  // mutants of each kind per plan (fewer where a kind does not apply).
+  // 24 generated scenes of 8 objects (seeds 1 and 2), 2 gadget, 4 shipped, 2
+  // imported; 10 mutants of each kind per plan (fewer where a kind does not apply).
   Tally t;
   t.seed = campaign_seed();
-  run_campaign(t, 8, 1, 10, {"20_0.txt", "small_env_15_20_0.txt"});
+  run_campaign(t, 8, 2, 10, {"20_0.txt", "small_env_15_20_0.txt"});
   store(t, "scene_mutation.json");
   require_all_rejected(t, 600);
 }
