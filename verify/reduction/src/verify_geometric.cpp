@@ -253,21 +253,8 @@ GeoVerdict forward_plans(const mpsat::Formula& f, const GeoOptions& opt, const g
 }
 
 // Random reachable states of the abstract instance (seeded), appended to `states`.
-void add_random_states(const GeoOptions& opt, const geo::SceneProblem& sp, const Reduced& r, int objects,
-                       std::vector<ObjectSet>& states) {
-  std::mt19937_64 rng(opt.seed * 0x9E3779B97F4A7C15ull + 17);
-  AbstractProblem ap(r.instance);
-  for (int w = 0; w < opt.random_states; ++w) {
-    ObjectSet R(sp.num_objects());
-    const int stop = static_cast<int>(rng() % static_cast<std::uint64_t>(std::max(1, objects)));
-    for (int t = 0; t < stop; ++t) {
-      std::vector<Move> mv;
-      ap.available(R, mv);
-      if (mv.empty()) break;
-      R.add(mv[rng() % mv.size()].object);
-    }
-    states.push_back(R);
-  }
+void add_random_states(const GeoOptions& opt, const Reduced& r, std::vector<ObjectSet>& states) {
+  add_random_walks(AbstractProblem(r.instance), opt.random_states, opt.seed * 0x9E3779B97F4A7C15ull + 17, false, states);
 }
 
 // The exact optimum on the scene oracle into `res`; stops "unknown" when the solver stops early.
@@ -376,7 +363,7 @@ GeoCheck check_geometric(const mpsat::Formula& f, const GeoOptions& opt) {
   // 3. The abstraction check on the forward plans' states and random
   // reachable states of the abstract instance (seeded), before the search;
   // the lemmas (docs/reduction.md) on those and on walks of the scene's own moves.
-  add_random_states(opt, sp, r, c.objects, states);
+  add_random_states(opt, r, states);
   c.abstraction = compare_abstraction(sp, r, states);
   add_scene_walks(sp, opt.scene_walks, opt.seed, states);
   reduction::Params lbp = opt.params;

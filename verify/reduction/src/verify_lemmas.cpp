@@ -259,20 +259,25 @@ LemmaResult dominance_lemma(const geo::SceneProblem& sp, const AbstractProblem& 
 
 }  // namespace
 
-void add_scene_walks(const geo::SceneProblem& sp, int walks, std::uint64_t seed, std::vector<ObjectSet>& states) {
-  std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ull + 29);
-  const int n = sp.num_objects();
+void add_random_walks(const Problem& p, int walks, std::uint64_t mix, bool every_step, std::vector<ObjectSet>& states) {
+  std::mt19937_64 rng(mix);
+  const int n = p.num_objects();
   for (int w = 0; w < walks; ++w) {
     ObjectSet R(n);
     const int stop = static_cast<int>(rng() % static_cast<std::uint64_t>(std::max(1, n)));
     for (int t = 0; t < stop; ++t) {
       std::vector<Move> mv;
-      sp.available(R, mv);
+      p.available(R, mv);
       if (mv.empty()) break;
       R.add(mv[rng() % mv.size()].object);
-      states.push_back(R);
+      if (every_step) states.push_back(R);
     }
+    if (!every_step) states.push_back(R);
   }
+}
+
+void add_scene_walks(const geo::SceneProblem& sp, int walks, std::uint64_t seed, std::vector<ObjectSet>& states) {
+  add_random_walks(sp, walks, seed * 0xD1B54A32D192ED03ull + 29, true, states);
 }
 
 std::vector<LemmaResult> check_lemmas(const geo::SceneProblem& sp, const reduction::Reduced& lb,

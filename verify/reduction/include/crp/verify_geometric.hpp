@@ -124,6 +124,9 @@ std::map<TripKey, double> moves_by_trip(const Problem& p, const ObjectSet& R);
 std::vector<LemmaResult> check_lemmas(const geo::SceneProblem& sp, const reduction::Reduced& lb,
                                       const reduction::SceneBuild& sb, const std::vector<ObjectSet>& states,
                                       double tolerance);
+// Seeded random walks of p's moves (rng seeded with `mix`), each of a random
+// length below the object count: every state on them, or only their ends.
+void add_random_walks(const Problem& p, int walks, std::uint64_t mix, bool every_step, std::vector<ObjectSet>& states);
 // Seeded random walks of the scene's own moves: every state on them.
 void add_scene_walks(const geo::SceneProblem& sp, int walks, std::uint64_t seed, std::vector<ObjectSet>& states);
 
